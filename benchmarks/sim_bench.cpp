@@ -86,6 +86,13 @@ void BM_SimulateNoPhysics(benchmark::State& state, const std::string& model) {
   simulate_frames(state, request);
 }
 
+// The same scan on the portable packet path, as a CPU without AVX-512 runs it.
+void BM_SimulatePortable(benchmark::State& state, const std::string& model) {
+  sim::ScanRequest request = request_for(model);
+  request.simd = sim::Simd::kScalar;
+  simulate_frames(state, request);
+}
+
 enum class Api { k1, k8, k16, k1M };
 
 // The ray fields Embree only reads (tnear, time, mask, id, flags), once per block, as the
@@ -207,7 +214,8 @@ void BM_BuildScene(benchmark::State& state) {
 #define GRANARY_SENSOR(label, name)                                                                         \
   BENCHMARK_CAPTURE(BM_Simulate, label, std::string(name))->Unit(benchmark::kMillisecond)->UseRealTime(); \
   BENCHMARK_CAPTURE(BM_BareEmbree, label, std::string(name))->Unit(benchmark::kMillisecond)->UseRealTime(); \
-  BENCHMARK_CAPTURE(BM_SimulateNoPhysics, label, std::string(name))->Unit(benchmark::kMillisecond)->UseRealTime();
+  BENCHMARK_CAPTURE(BM_SimulateNoPhysics, label, std::string(name))->Unit(benchmark::kMillisecond)->UseRealTime(); \
+  BENCHMARK_CAPTURE(BM_SimulatePortable, label, std::string(name))->Unit(benchmark::kMillisecond)->UseRealTime();
 GRANARY_SENSOR(vlp16, "vlp16")
 GRANARY_SENSOR(os1_128, "os1_128")
 GRANARY_SENSOR(avia, "livox_avia")

@@ -11,6 +11,7 @@ add_library(granary_sim
   src/lidar_model.cpp
   src/lidar_simulator.cpp
   src/motion.cpp
+  src/packet_physics.cpp
   src/pose.cpp
   src/random.cpp
   src/render.cpp
@@ -20,3 +21,18 @@ target_include_directories(granary_sim PUBLIC include)
 target_link_libraries(granary_sim PUBLIC granary_scenes embree TBB::tbb yaml-cpp ${PCL_LIBRARIES} PRIVATE PNG::PNG)
 target_include_directories(granary_sim SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 granary_target_options(granary_sim)
+# The casting loop's two packet paths must agree bit for bit: no fused multiply-add anywhere in
+# the library (it would be a different rounding wherever the compiler may emit one).
+target_compile_options(granary_sim PRIVATE -ffp-contract=off)
+# The AVX-512 packet path, compiled for AVX-512 alone and chosen at run time (CPUs without it run
+# the portable path).
+include(CheckCXXCompilerFlag)
+set(GRANARY_AVX512_FLAGS -mavx512f -mavx512dq -mavx512bw -mavx512vl)
+check_cxx_compiler_flag("-mavx512f -mavx512dq -mavx512bw -mavx512vl" GRANARY_COMPILER_HAS_AVX512)
+if(GRANARY_COMPILER_HAS_AVX512 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_sources(granary_sim PRIVATE src/packet_physics_avx512.cpp)
+  # GCC 12.2's avx512fintrin.h self-initialises its _mm512_undefined_* values, which -Wuninitialized flags.
+  set_source_files_properties(src/packet_physics_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "${GRANARY_AVX512_FLAGS};-Wno-uninitialized;-Wno-maybe-uninitialized")
+  target_compile_definitions(granary_sim PRIVATE GRANARY_AVX512_PATH)
+endif()

@@ -82,10 +82,7 @@ RayCaster::RayCaster(const scenes::Scene& scene) : device_(std::make_shared<Embr
   device_->throw_if_error("RayCaster scene build");
   faces_.resize(mesh.n_faces());
   for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
-    const unsigned* t = indices + 3 * f;
-    const Eigen::Vector3f a(vertices + 3 * t[0]), b(vertices + 3 * t[1]), c(vertices + 3 * t[2]);
     const scenes::FaceTruth truth = scene.truth(static_cast<int>(f));
-    faces_[f].normal = (b - a).cross(c - a).normalized();
     faces_[f].plane_id = truth.plane_id;
     faces_[f].label = static_cast<std::uint16_t>(truth.semantic);
   }

@@ -13,52 +13,21 @@
 #include <stdexcept>
 
 #include "granary/sim/random.hpp"
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#include <xmmintrin.h>
-#endif
+#include "packet_physics.hpp"
 
 namespace granary::sim {
 namespace {
 
-constexpr int kPacket = 16;
+using namespace detail;
+
 constexpr std::size_t kBlockBeams = BeamGenerator::kBlock;  // one TBB task
 constexpr int kMaxSubrays = 16;
-
-// Random draws per beam, each a fixed slot of the beam's counter range: a beam's randomness is a
-// function of (seed, beam index) only.
-constexpr std::uint64_t kSlots = 16;
-enum Slot : std::uint64_t { kNoise = 0, kDropout = 3, kJitter1 = 6, kJitter2 = 7, kDustHit = 8, kDustRange = 9 };
 
 struct Echo {
   float range_m;  // true range along the beam
   int face;       // -1: dust
   float cos_incidence;
 };
-
-// Everything constant over one scan, precomputed for the beam loop.
-struct ScanSetup {
-  const LidarPhysics* physics;
-  const FaceRecord* faces;
-  std::array<float, kMaxClasses + 1> reflectivity;  // by label; the last for labels beyond the classes
-  float max_range_sq_per_signal;  // max_range^2 / reference reflectivity
-  float cap_sq;
-  float cap;
-  float far;
-  int subrays;
-  float cone_cos, cone_sin;
-  bool jitter;
-  bool dust;
-  int echoes_per_beam;  // output slots per beam
-  bool single_echo;     // no sub-rays, no dust: the fast path
-  std::uint64_t seed;
-  const double* quantiles;
-};
-
-inline float reflectivity_of(const ScanSetup& s, int face) {
-  return s.reflectivity[std::min<std::uint16_t>(s.faces[face].label, kMaxClasses)];
-}
 
 // Any two unit vectors completing d to an orthonormal basis.
 inline void basis_of(float dx, float dy, float dz, float e1[3], float e2[3]) {
@@ -123,89 +92,6 @@ int combine_subrays(const ScanSetup& s, const float* range, const int* face, con
   return echoes;
 }
 
-// The common case (one ray and at most one echo per beam) straight from the packet to points:
-// the same physics and the same random slots as the general path, without its echo lists. The
-// physics runs lane by lane; the points are then written four lanes at a time.
-LidarPoint* single_echo_points(const ScanSetup& s, const RTCRayHit16& rh, std::size_t first, int n, const float* dx,
-                               const float* dy, const float* dz, const float* tm, const std::uint16_t* ring,
-                               LidarPoint* write) {
-  const LidarPhysics& p = *s.physics;
-  const bool noisy = p.range_noise_sigma_m > 0 || p.range_noise_per_m > 0;
-  float range[kPacket] = {}, signal[kPacket] = {};
-  int face[kPacket] = {}, advance[kPacket] = {};
-  for (int k = 0; k < n; ++k) {
-    if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-    face[k] = static_cast<int>(rh.hit.primID[k]);
-    const FaceRecord& f = s.faces[face[k]];
-    const float cos_incidence = std::min(
-        1.0f, std::abs(f.normal.x() * rh.ray.dir_x[k] + f.normal.y() * rh.ray.dir_y[k] + f.normal.z() * rh.ray.dir_z[k]));
-    float r = rh.ray.tfar[k];
-    signal[k] = reflectivity_of(s, face[k]) * cos_incidence;
-    const float r_max_sq = std::min(s.max_range_sq_per_signal * signal[k], s.cap_sq);
-    const float r_sq = r * r;
-    if (r_sq > r_max_sq) continue;
-    const std::uint64_t base = (first + k) * kSlots;
-    if (p.dropout && r_max_sq < 40.0f * r_sq &&
-        fast_uniform01(s.seed, base + kDropout) < std::exp2(-r_max_sq / r_sq)) {
-      continue;
-    }
-    if (noisy) {
-      const double sigma = p.range_noise_sigma_m + p.range_noise_per_m * r;
-      r += static_cast<float>(sigma * fast_normal(s.seed, base + kNoise, s.quantiles));
-    }
-    range[k] = r;
-    advance[k] = !(r < p.min_range_m || r > s.cap);
-  }
-  // Every lane writes its point; only a kept one advances (the block has a slot per beam). Lanes
-  // lost above leave face 0, range 0 and signal 0, written over by the next kept lane.
-#if defined(__SSE2__)
-  static_assert(offsetof(LidarPoint, intensity) == 16 && offsetof(LidarPoint, ring) == 20 &&
-                offsetof(LidarPoint, time) == 24 && offsetof(LidarPoint, label) == 28);
-  // Four lanes at a time, transposed from the packet's SoA into points: two 16-byte stores a
-  // point (x y z 1, intensity ring time label) and the plane id, instead of nine scalar stores.
-  for (int q = 0; q < n; q += 4) {
-    const __m128 r4 = _mm_loadu_ps(range + q);
-    __m128 x = _mm_mul_ps(r4, _mm_loadu_ps(dx + q));
-    __m128 y = _mm_mul_ps(r4, _mm_loadu_ps(dy + q));
-    __m128 z = _mm_mul_ps(r4, _mm_loadu_ps(dz + q));
-    __m128 w = _mm_set1_ps(1.0f);
-    _MM_TRANSPOSE4_PS(x, y, z, w);
-    const __m128i zero = _mm_setzero_si128();
-    int labels[4], planes[4];
-    for (int j = 0; j < 4; ++j) labels[j] = s.faces[face[q + j]].label, planes[j] = s.faces[face[q + j]].plane_id;
-    __m128 intensity = _mm_mul_ps(_mm_set1_ps(100.0f), _mm_loadu_ps(signal + q));
-    __m128 rings = _mm_castsi128_ps(_mm_unpacklo_epi16(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(ring + q)), zero));
-    __m128 times = _mm_loadu_ps(tm + q);
-    __m128 label_words = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(labels)));
-    _MM_TRANSPOSE4_PS(intensity, rings, times, label_words);
-    const __m128 head[4] = {x, y, z, w};
-    const __m128 truth[4] = {intensity, rings, times, label_words};
-    for (int j = 0; j < 4 && q + j < n; ++j) {
-      _mm_storeu_ps(write->data, head[j]);
-      _mm_storeu_ps(&write->intensity, truth[j]);
-      write->plane_id = planes[j];
-      write += advance[q + j];
-    }
-  }
-#else
-  for (int k = 0; k < n; ++k) {
-    const FaceRecord& f = s.faces[face[k]];
-    LidarPoint& pt = *write;
-    pt.x = range[k] * dx[k];
-    pt.y = range[k] * dy[k];
-    pt.z = range[k] * dz[k];
-    pt.data[3] = 1.0f;
-    pt.intensity = 100.0f * signal[k];
-    pt.ring = ring[k];
-    pt.time = tm[k];
-    pt.label = f.label;
-    pt.plane_id = f.plane_id;
-    write += advance[k];
-  }
-#endif
-  return write;
-}
-
 // Traces beams [first, first + count) and writes their returns at `out`; returns the count.
 std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRequest& request,
                         const ScanSetup& s, std::size_t first_beam, std::size_t beams, LidarPoint* out) {
@@ -240,6 +126,11 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
   float hit_range[kPacket][kMaxSubrays], hit_cos[kPacket][kMaxSubrays];
   int hit_face[kPacket][kMaxSubrays];
   LidarPoint* write = out;
+  // The single-echo path keeps each packet's hits for the block and turns them into points after
+  // the block is traced: the packets' physics are independent, so the core overlaps them.
+  alignas(64) float hit_t[kBlockBeams], hit_ng_x[kBlockBeams], hit_ng_y[kBlockBeams], hit_ng_z[kBlockBeams];
+  alignas(64) float hit_dir_x[kBlockBeams], hit_dir_y[kBlockBeams], hit_dir_z[kBlockBeams];
+  alignas(64) unsigned hit_geom[kBlockBeams], hit_prim[kBlockBeams];
 
   for (std::size_t first = first_beam; first < first_beam + beams; first += kPacket) {
     const int n = static_cast<int>(std::min<std::size_t>(kPacket, first_beam + beams - first));
@@ -275,8 +166,8 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
     if (s.jitter) {  // the beam goes astray; the sensor still reports its nominal direction
       for (int k = 0; k < n; ++k) {
         const std::uint64_t base = (first + k) * kSlots;
-        const float g1 = static_cast<float>(p.angular_jitter_sigma_rad * fast_normal(s.seed, base + kJitter1, s.quantiles));
-        const float g2 = static_cast<float>(p.angular_jitter_sigma_rad * fast_normal(s.seed, base + kJitter2, s.quantiles));
+        const float g1 = s.jitter_sigma * fast_normalf(s.seed, base + kJitter1, s.normal_pairs);
+        const float g2 = s.jitter_sigma * fast_normalf(s.seed, base + kJitter2, s.normal_pairs);
         float x = wx[k] + g1 * e1[k][0] + g2 * e2[k][0];
         float y = wy[k] + g1 * e1[k][1] + g2 * e2[k][1];
         float z = wz[k] + g1 * e1[k][2] + g2 * e2[k][2];
@@ -310,8 +201,16 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
         rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
       }
       caster.intersect16(valid, rh);
-      if (s.single_echo) {  // one ray, one echo per beam: hit to point in one pass
-        write = single_echo_points(s, rh, first, n, dx, dy, dz, tm, ring, write);
+      if (s.single_echo) {  // one ray, one echo per beam: keep the hit
+        std::memcpy(hit_t + at, rh.ray.tfar, sizeof(rh.ray.tfar));
+        std::memcpy(hit_ng_x + at, rh.hit.Ng_x, sizeof(rh.hit.Ng_x));
+        std::memcpy(hit_ng_y + at, rh.hit.Ng_y, sizeof(rh.hit.Ng_y));
+        std::memcpy(hit_ng_z + at, rh.hit.Ng_z, sizeof(rh.hit.Ng_z));
+        std::memcpy(hit_dir_x + at, rh.ray.dir_x, sizeof(rh.ray.dir_x));
+        std::memcpy(hit_dir_y + at, rh.ray.dir_y, sizeof(rh.ray.dir_y));
+        std::memcpy(hit_dir_z + at, rh.ray.dir_z, sizeof(rh.ray.dir_z));
+        std::memcpy(hit_geom + at, rh.hit.geomID, sizeof(rh.hit.geomID));
+        std::memcpy(hit_prim + at, rh.hit.primID, sizeof(rh.hit.primID));
         continue;
       }
       for (int k = 0; k < n; ++k) {
@@ -319,12 +218,10 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
           hit_face[k][sub] = -1;
           continue;
         }
-        const unsigned face = rh.hit.primID[k];
-        const Eigen::Vector3f& nf = s.faces[face].normal;  // unit: no sqrt in the loop
-        const float dot = nf.x() * rh.ray.dir_x[k] + nf.y() * rh.ray.dir_y[k] + nf.z() * rh.ray.dir_z[k];
-        hit_face[k][sub] = static_cast<int>(face);
+        hit_face[k][sub] = static_cast<int>(rh.hit.primID[k]);
         hit_range[k][sub] = rh.ray.tfar[k];
-        hit_cos[k][sub] = std::min(1.0f, std::abs(dot));
+        hit_cos[k][sub] = cos_incidence(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k], rh.ray.dir_x[k],
+                                        rh.ray.dir_y[k], rh.ray.dir_z[k]);
       }
     }
 
@@ -370,19 +267,18 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
           if (r_sq > r_max_sq) continue;
           if (p.dropout) {
             // Margin (r_max / r)^2 >= 1; beyond 40 the loss probability 0.5^margin is nil.
-            if (r_max_sq < 40.0f * r_sq &&
-                fast_uniform01(s.seed, base + kDropout + j) < std::exp2(-r_max_sq / r_sq)) {
+            if (dropout_threshold_applies(r_max_sq, r_sq) &&
+                uniform01f_from_bits(counter_bits(s.seed, base + kDropout + j)) < half_power(r_max_sq / r_sq)) {
               continue;
             }
           }
-          const double sigma = p.range_noise_sigma_m + p.range_noise_per_m * range;
-          if (sigma > 0) range += static_cast<float>(sigma * fast_normal(s.seed, base + kNoise + j, s.quantiles));
-          if (range < p.min_range_m || range > s.cap) continue;
+          if (s.noisy) range += (s.sigma0 + s.sigma_per_m * range) * fast_normalf(s.seed, base + kNoise + j, s.normal_pairs);
+          if (range < s.min_range || range > s.cap) continue;
           pt.intensity = 100.0f * signal;
           pt.label = s.faces[e.face].label;
           pt.plane_id = s.faces[e.face].plane_id;
         }
-        if (e.face < 0 && range < p.min_range_m) continue;
+        if (e.face < 0 && range < s.min_range) continue;
         pt.x = range * dx[k];
         pt.y = range * dy[k];
         pt.z = range * dz[k];
@@ -393,10 +289,23 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
       }
     }
   }
+  if (s.single_echo) {
+    auto* bytes = reinterpret_cast<unsigned char*>(write);
+    for (std::size_t at = 0; at < beams; at += kPacket) {
+      const PacketLanes lanes{hit_t + at,     hit_ng_x + at,  hit_ng_y + at,     hit_ng_z + at,   hit_dir_x + at,
+                              hit_dir_y + at, hit_dir_z + at, hit_geom + at,     hit_prim + at,   block_dx + at,
+                              block_dy + at,  block_dz + at,  block_tm + at,     block_ring + at, first_beam + at,
+                              static_cast<int>(std::min<std::size_t>(kPacket, beams - at))};
+      bytes = s.packet_points(s, lanes, bytes);
+    }
+    write = reinterpret_cast<LidarPoint*>(bytes);
+  }
   return static_cast<std::size_t>(write - out);
 }
 
 }  // namespace
+
+bool avx512_available() { return avx512_path_available(); }
 
 Scan simulate_scan(const RayCaster& caster, const scenes::Scene& scene, const ScanRequest& request) {
   Scan scan;
@@ -413,11 +322,16 @@ void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/,
   ScanSetup s;
   s.physics = &p;
   s.faces = caster.faces().data();
+  std::fill(std::begin(s.reflectivity), std::end(s.reflectivity), 0.5f);  // labels beyond the classes
   for (int c = 0; c < kMaxClasses; ++c) s.reflectivity[c] = static_cast<float>(p.reflectivity[c]);
-  s.reflectivity[kMaxClasses] = 0.5f;
   s.max_range_sq_per_signal = static_cast<float>(p.max_range_m * p.max_range_m / p.max_range_reflectivity);
   s.cap = static_cast<float>(p.range_cap_m);
   s.cap_sq = s.cap * s.cap;
+  s.min_range = static_cast<float>(p.min_range_m);
+  s.noisy = p.range_noise_sigma_m > 0 || p.range_noise_per_m > 0;
+  s.sigma0 = static_cast<float>(p.range_noise_sigma_m);
+  s.sigma_per_m = static_cast<float>(p.range_noise_per_m);
+  s.jitter_sigma = static_cast<float>(p.angular_jitter_sigma_rad);
   const double sigma_cap = p.range_noise_sigma_m + p.range_noise_per_m * p.range_cap_m;
   s.far = static_cast<float>(p.range_cap_m + 5.0 * sigma_cap);  // noise may bring a return back inside
   s.subrays = p.beam_divergence_rad > 0 ? p.divergence_subrays : 1;
@@ -427,10 +341,12 @@ void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/,
   s.dust = p.dust_rate_per_m > 0;
   s.echoes_per_beam = (s.subrays > 1 || s.dust) ? p.max_returns : 1;
   s.single_echo = s.subrays == 1 && !s.dust;
+  s.packet_points =
+      request.simd == Simd::kAuto && avx512_path_available() ? single_echo_points_avx512 : single_echo_points;
   s.seed = request.noise_seed;
-  s.quantiles = normal_quantile_table();
+  s.normal_pairs = normal_quantile_pairs();
 
-  const std::size_t beams = gen.size();
+  const std::size_t beams = caster.faces().empty() ? 0 : gen.size();  // an empty scene: nothing to hit
   const std::size_t blocks = (beams + kBlockBeams - 1) / kBlockBeams;
   // Growing from the previous frame's size initialises only the new tail.
   scan.points.resize(beams * s.echoes_per_beam);

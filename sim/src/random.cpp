@@ -6,7 +6,7 @@
 namespace granary::sim {
 namespace {
 
-constexpr int kCells = 4096;  // normal_from_bits's top 12 bits
+constexpr int kCells = kNormalCells;
 
 // The standard normal quantile, exact (Boost).
 double quantile(double u) { return -1.4142135623730951 * boost::math::erfc_inv(2.0 * u); }
@@ -17,13 +17,18 @@ double frac_of(std::uint64_t bits) {
 
 }  // namespace
 
-const double* normal_quantile_table() {
-  static const std::array<double, kCells + 1> table = [] {
+const float* normal_quantile_pairs() {
+  static const std::array<float, 2 * kCells> pairs = [] {
     std::array<double, kCells + 1> q{};
     for (int i = 1; i < kCells; ++i) q[i] = quantile(static_cast<double>(i) / kCells);
-    return q;
+    std::array<float, 2 * kCells> p{};
+    for (int i = 0; i < kCells; ++i) {
+      p[2 * i] = static_cast<float>(q[i]);
+      p[2 * i + 1] = static_cast<float>(q[i + 1] - q[i]);
+    }
+    return p;
   }();
-  return table.data();
+  return pairs.data();
 }
 
 double normal_tail(std::uint64_t bits) {  // the two outermost cells, exactly

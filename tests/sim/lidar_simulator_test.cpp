@@ -4,7 +4,9 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <set>
 
@@ -105,6 +107,45 @@ TEST_F(LidarSimulatorTest, SameSeedSameScanWhateverTheThreadCount) {
   other.noise_seed = 8;
   const Scan three = simulate_scan(caster, scene, other);
   EXPECT_NE(three[0].getVector3fMap(), one[0].getVector3fMap());
+}
+
+// The AVX-512 packet path against the portable one: every field of every point, bit for bit,
+// over sensors of each pattern and physics that exercise each branch (range-growing noise, the
+// normal quantile's tail cells, heavy dropout near the range limit, the blind zone).
+TEST_F(LidarSimulatorTest, TheAvx512AndPortablePathsGiveTheSameCloud) {
+  if (!avx512_available()) GTEST_SKIP() << "this CPU has no AVX-512: only the portable path runs";
+  struct Variant {
+    const char* name;
+    void (*apply)(LidarPhysics&);
+  };
+  const Variant variants[] = {
+      {"catalogue physics", [](LidarPhysics&) {}},
+      {"noise growing with range, 0.3 m", [](LidarPhysics& p) { p.range_noise_sigma_m = 0.3, p.range_noise_per_m = 0.01; }},
+      {"20 m reach: most returns at risk of dropout", [](LidarPhysics& p) { p.max_range_m = 20.0; }},
+      {"4 m blind zone, no noise", [](LidarPhysics& p) { p.min_range_m = 4.0, p.range_noise_sigma_m = 0.0; }},
+      {"no dropout", [](LidarPhysics& p) { p.dropout = false; }},
+  };
+  std::size_t points = 0;
+  for (const char* model : {"vlp16", "os1_128", "livox_avia", "livox_mid70"}) {
+    for (const Variant& v : variants) {
+      ScanRequest request = vlp16_at_centre(0.0);
+      request.model = *lidar_model_by_name(model);
+      v.apply(request.model.physics);
+      const Scan vector = simulate_scan(caster, scene, request);
+      request.simd = Simd::kScalar;
+      const Scan scalar = simulate_scan(caster, scene, request);
+      ASSERT_EQ(vector.size(), scalar.size()) << model << ", " << v.name;
+      ASSERT_GT(vector.size(), 1000u) << model << ", " << v.name;
+      for (std::size_t i = 0; i < vector.size(); ++i) {
+        // x y z 1 intensity ring time label plane_id: the 36 bytes before the padding.
+        ASSERT_EQ(std::memcmp(&vector[i], &scalar[i], offsetof(LidarPoint, plane_id) + sizeof(std::int32_t)), 0)
+            << model << ", " << v.name << ": point " << i << " at " << vector[i].getVector3fMap().transpose()
+            << " vs " << scalar[i].getVector3fMap().transpose();
+      }
+      points += vector.size();
+    }
+  }
+  EXPECT_GT(points, 1000000u);
 }
 
 TEST_F(LidarSimulatorTest, PointsCarryTheTruthOfTheFaceHit) {

@@ -45,13 +45,13 @@ struct RayHit {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit geometric normal, facing the ray
 };
 
-// What the casting loop needs of a hit face, in one 32-byte record: one cache line touched per hit.
-struct alignas(32) FaceRecord {
-  Eigen::Vector3f normal;  // unit geometric normal
-  std::int32_t plane_id;   // the face's analytic plane id, -1 if none
-  std::uint16_t label;     // scenes::SemanticClass
+// The truth the casting loop writes into a point of a hit face, by Embree primitive id (the face's
+// normal comes with the hit). Eight bytes, so a scene's records stay in cache.
+struct FaceRecord {
+  std::int32_t plane_id;  // the face's analytic plane id, -1 if none
+  std::uint16_t label;    // scenes::SemanticClass
 };
-static_assert(sizeof(FaceRecord) == 32);
+static_assert(sizeof(FaceRecord) == 8);
 
 struct Ray {
   Eigen::Vector3f origin = Eigen::Vector3f::Zero();
@@ -80,7 +80,7 @@ class RayCaster {
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcIntersect16(valid, scene_, &context, &packet);
   }
-  // The normal and truth of each face, by Embree primitive id, for the casting loop.
+  // The truth of each face, by Embree primitive id, for the casting loop.
   const std::vector<FaceRecord>& faces() const { return faces_; }
   RTCScene handle() const { return scene_; }
 

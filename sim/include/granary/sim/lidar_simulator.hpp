@@ -15,6 +15,12 @@
 
 namespace granary::sim {
 
+// Which implementation runs the common single-echo packet path: kAuto takes the AVX-512 one where
+// the CPU has it (avx512_available()), kScalar the portable one. Both give the same cloud bit for
+// bit; kScalar is there to show it (tests) and to time the difference (benchmarks).
+enum class Simd { kAuto, kScalar };
+bool avx512_available();
+
 struct ScanRequest {
   LidarModel model;
   AzimuthWindow window;
@@ -23,6 +29,7 @@ struct ScanRequest {
   BaseMotion motion;
   Eigen::Isometry3d T_base_sensor = Eigen::Isometry3d::Identity();  // where the motion applies
   std::uint64_t noise_seed = 0;  // the seed of this scan's random stream
+  Simd simd = Simd::kAuto;
 };
 
 // Beams that miss, drop out, or return outside [min_range, range limit] produce no point. The

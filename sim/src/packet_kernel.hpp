@@ -1,0 +1,106 @@
+// The part of the casting loop's packet path that its AVX-512 build shares: the scan's constants,
+// one packet's lanes, and the dropout's power series. Deliberately free of Eigen, PCL and Embree
+// headers: packet_physics_avx512.cpp is compiled for AVX-512, and an inline function it
+// instantiated from a shared header could be the copy the linker keeps for every other file.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "granary/sim/lidar_physics.hpp"
+
+namespace granary::sim {
+struct FaceRecord;
+}
+
+namespace granary::sim::detail {
+
+constexpr int kPacket = 16;
+
+// Random draws per beam, each a fixed slot of the beam's counter range: a beam's randomness is a
+// function of (seed, beam index) only.
+constexpr std::uint64_t kSlots = 16;
+enum Slot : std::uint64_t { kNoise = 0, kDropout = 3, kJitter1 = 6, kJitter2 = 7, kDustHit = 8, kDustRange = 9 };
+
+struct ScanSetup;
+struct PacketLanes;
+using PacketPoints = unsigned char* (*)(const ScanSetup& s, const PacketLanes& lanes, unsigned char* write);
+
+// Everything constant over one scan, precomputed for the beam loop.
+struct ScanSetup {
+  const LidarPhysics* physics;
+  const FaceRecord* faces;
+  // Reflectivity by label; entry kMaxClasses for labels beyond the classes, then padding to 32
+  // (the AVX-512 path looks labels up with one two-table permute).
+  alignas(64) float reflectivity[32];
+  float max_range_sq_per_signal;  // max_range^2 / reference reflectivity
+  float cap_sq;
+  float cap;
+  float min_range;
+  float far;
+  int subrays;
+  float cone_cos, cone_sin;
+  bool jitter;
+  float jitter_sigma;  // rad
+  bool dust;
+  bool noisy;
+  float sigma0, sigma_per_m;  // range noise sigma(r) = sigma0 + sigma_per_m * r
+  int echoes_per_beam;  // output slots per beam
+  bool single_echo;     // no sub-rays, no dust: the fast path
+  PacketPoints packet_points;  // its implementation: single_echo_points or its AVX-512 twin
+  std::uint64_t seed;
+  const float* normal_pairs;  // random.hpp's normal_quantile_pairs()
+};
+
+// The dropout's loss probability 0.5^S for a signal margin S in [1, 40], in single precision:
+// 2^-floor(S) times 2^-0.5 times e^y, y = -(frac(S) - 0.5) ln 2 in [-0.35, 0.35], e^y by its
+// Taylor series to the 7th power (truncation below 1e-8, under the float's own rounding). Only
+// multiplies and adds, so the AVX-512 path computes the same float.
+namespace half_power_terms {
+constexpr float kLn2 = 0.693147182f;
+constexpr float kSqrtHalf = 0.707106781f;
+constexpr int kDegree = 7;
+inline constexpr float kInverseFactorial[kDegree + 1] = {1.0f,         1.0f,          1.0f / 2,      1.0f / 6,
+                                                         1.0f / 24,    1.0f / 120,    1.0f / 720,    1.0f / 5040};
+}  // namespace half_power_terms
+
+// random.hpp's kNormalCells, for the file that cannot include it (packet_physics.cpp asserts it).
+constexpr int kQuantileCells = 4096;
+
+// One traced packet: Embree's lanes (SoA) and the beams' sensor-frame directions, times and rings.
+struct PacketLanes {
+  const float* tfar;
+  const float* ng_x;  // Embree's geometric normal of the face hit (not unit)
+  const float* ng_y;
+  const float* ng_z;
+  const float* dir_x;  // the traced (world) direction, unit
+
+  const float* dir_y;
+  const float* dir_z;
+  const unsigned* geom_id;
+  const unsigned* prim_id;
+  const float* dx;
+  const float* dy;
+  const float* dz;
+  const float* time;
+  const std::uint16_t* ring;
+  std::size_t first;  // the packet's first beam index in the scan
+  int n;              // live lanes
+};
+
+// Embree's RTC_INVALID_GEOMETRY_ID (packet_physics.cpp asserts it): a lane that hit nothing.
+constexpr unsigned kNoHit = 0xffffffffu;
+
+// A LidarPoint as the AVX-512 path writes it: x y z 1 | intensity ring time label | plane_id.
+constexpr std::size_t kPointBytes = 48;
+
+// The common case (one ray and at most one echo per beam) straight from a traced packet to
+// points: writes each of the n lanes' point at `write` (LidarPoints), advancing only past kept
+// ones; returns the end. The portable path, and the same on AVX-512 (AVX512F/DQ/BW/VL), to be
+// called only where avx512_path_available().
+unsigned char* single_echo_points(const ScanSetup& s, const PacketLanes& lanes, unsigned char* write);
+unsigned char* single_echo_points_avx512(const ScanSetup& s, const PacketLanes& lanes, unsigned char* write);
+// Built with the AVX-512 path and running on a CPU (and OS) that has it.
+bool avx512_path_available();
+
+}  // namespace granary::sim::detail

@@ -1,0 +1,231 @@
+// The single-echo packet path on AVX-512: the sixteen lanes of an Embree packet at once. Every
+// step is the portable path's (packet_physics.cpp) in the same order and precision, lane-wise:
+// face records and normal quantiles by gathers, the counter-based draws by 64-bit multiplies
+// (AVX512DQ), the two outermost quantile cells (1 draw in 2048) by the same scalar function.
+// This file is built with -ffp-contract=off, so no multiply-add is fused.
+#include <immintrin.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#include "packet_kernel.hpp"
+
+namespace granary::sim {
+double normal_tail(std::uint64_t bits);  // random.hpp, which this file does not include
+}
+
+namespace granary::sim::detail {
+namespace {
+
+// FaceRecord words (embree_scene.hpp; packet_physics.cpp asserts the layout): plane_id is word 0,
+// the label the low half of word 1.
+constexpr int kFaceWords = 2;
+constexpr int kPlaneWord = 0;
+constexpr int kLabelWord = 1;
+
+constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ULL;
+
+inline __m512i u64(std::uint64_t v) { return _mm512_set1_epi64(static_cast<long long>(v)); }
+
+// splitmix64 of eight counters (random.hpp's counter_bits).
+inline __m512i counter_bits8(std::uint64_t seed, __m512i index) {
+  __m512i x = _mm512_add_epi64(u64(seed), _mm512_mullo_epi64(index, u64(kGolden)));
+  x = _mm512_add_epi64(x, u64(kGolden));
+  x = _mm512_mullo_epi64(_mm512_xor_si512(x, _mm512_srli_epi64(x, 30)), u64(0xbf58476d1ce4e5b9ULL));
+  x = _mm512_mullo_epi64(_mm512_xor_si512(x, _mm512_srli_epi64(x, 27)), u64(0x94d049bb133111ebULL));
+  return _mm512_xor_si512(x, _mm512_srli_epi64(x, 31));
+}
+
+// Sixteen lanes' 64-bit draws as two halves of eight.
+struct Bits16 {
+  __m512i lo, hi;
+};
+inline Bits16 counter_bits16(std::uint64_t seed, __m512i base_lo, __m512i base_hi, std::uint64_t slot) {
+  return {counter_bits8(seed, _mm512_add_epi64(base_lo, u64(slot))),
+          counter_bits8(seed, _mm512_add_epi64(base_hi, u64(slot)))};
+}
+
+// (bits >> shift) & mask of the sixteen lanes, as sixteen exact floats (values below 2^24).
+inline __m512 field16(const Bits16& b, int shift, std::uint64_t mask) {
+  const __m256i lo = _mm512_cvtepi64_epi32(_mm512_and_si512(_mm512_srl_epi64(b.lo, _mm_cvtsi32_si128(shift)), u64(mask)));
+  const __m256i hi = _mm512_cvtepi64_epi32(_mm512_and_si512(_mm512_srl_epi64(b.hi, _mm_cvtsi32_si128(shift)), u64(mask)));
+  return _mm512_cvtepi32_ps(_mm512_inserti64x4(_mm512_castsi256_si512(lo), hi, 1));
+}
+
+// random.hpp's uniform01f_from_bits.
+inline __m512 uniform16(const Bits16& b) {
+  return _mm512_mul_ps(_mm512_add_ps(field16(b, 41, (1ULL << 23) - 1), _mm512_set1_ps(0.5f)),
+                       _mm512_set1_ps(1.0f / 8388608.0f));
+}
+
+// random.hpp's normalf_from_bits: one 64-bit gather of (quantile, step) per lane, the two
+// outermost cells by the scalar function.
+inline __m512 normal16(const Bits16& b, const float* pairs) {
+  const __m512i cell_lo = _mm512_srli_epi64(b.lo, 52), cell_hi = _mm512_srli_epi64(b.hi, 52);
+  const __m512 pair_lo = _mm512_castsi512_ps(_mm512_i64gather_epi64(cell_lo, pairs, 8));
+  const __m512 pair_hi = _mm512_castsi512_ps(_mm512_i64gather_epi64(cell_hi, pairs, 8));
+  const __m512i even = _mm512_set_epi32(30, 28, 26, 24, 22, 20, 18, 16, 14, 12, 10, 8, 6, 4, 2, 0);
+  const __m512i odd = _mm512_add_epi32(even, _mm512_set1_epi32(1));
+  const __m512 value = _mm512_permutex2var_ps(pair_lo, even, pair_hi);
+  const __m512 step = _mm512_permutex2var_ps(pair_lo, odd, pair_hi);
+  const __m512 frac = _mm512_mul_ps(_mm512_add_ps(field16(b, 29, (1ULL << 23) - 1), _mm512_set1_ps(0.5f)),
+                                    _mm512_set1_ps(1.0f / 8388608.0f));
+  __m512 q = _mm512_add_ps(value, _mm512_mul_ps(frac, step));
+  const __mmask8 tail_lo = _mm512_cmpeq_epi64_mask(cell_lo, _mm512_setzero_si512()) |
+                           _mm512_cmpeq_epi64_mask(cell_lo, u64(kQuantileCells - 1));
+  const __mmask8 tail_hi = _mm512_cmpeq_epi64_mask(cell_hi, _mm512_setzero_si512()) |
+                           _mm512_cmpeq_epi64_mask(cell_hi, u64(kQuantileCells - 1));
+  const unsigned tail = tail_lo | (static_cast<unsigned>(tail_hi) << 8);
+  if (tail != 0) {
+    alignas(64) std::uint64_t bits[16];
+    alignas(64) float v[16];
+    _mm512_store_si512(bits, b.lo);
+    _mm512_store_si512(bits + 8, b.hi);
+    _mm512_store_ps(v, q);
+    for (int k = 0; k < 16; ++k) {
+      if (tail & (1u << k)) v[k] = static_cast<float>(normal_tail(bits[k]));
+    }
+    q = _mm512_load_ps(v);
+  }
+  return q;
+}
+
+// packet_physics.hpp's half_power of sixteen margins in [1, 40].
+inline __m512 half_power16(__m512 margin) {
+  using namespace half_power_terms;
+  const __m512 whole = _mm512_roundscale_ps(margin, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+  const __m512 y = _mm512_mul_ps(_mm512_sub_ps(_mm512_sub_ps(margin, whole), _mm512_set1_ps(0.5f)), _mm512_set1_ps(-kLn2));
+  __m512 e = _mm512_set1_ps(kInverseFactorial[kDegree]);
+  for (int k = kDegree - 1; k >= 0; --k) e = _mm512_add_ps(_mm512_mul_ps(e, y), _mm512_set1_ps(kInverseFactorial[k]));
+  // 2^-whole, built from its exponent bits (whole <= 64 here: a normal float).
+  const __m512i exponent = _mm512_sub_epi32(_mm512_set1_epi32(127), _mm512_cvttps_epi32(whole));
+  const __m512 scale = _mm512_castsi512_ps(_mm512_slli_epi32(exponent, 23));
+  return _mm512_mul_ps(_mm512_mul_ps(e, _mm512_set1_ps(kSqrtHalf)), scale);
+}
+
+// Four 16-lane fields -> in each 128-bit lane q, out[j] holds point 4q + j's four values.
+inline void transpose4(__m512 a, __m512 b, __m512 c, __m512 d, __m512 out[4]) {
+  const __m512 t0 = _mm512_unpacklo_ps(a, b), t1 = _mm512_unpacklo_ps(c, d);
+  const __m512 t2 = _mm512_unpackhi_ps(a, b), t3 = _mm512_unpackhi_ps(c, d);
+  out[0] = _mm512_shuffle_ps(t0, t1, 0x44);
+  out[1] = _mm512_shuffle_ps(t0, t1, 0xEE);
+  out[2] = _mm512_shuffle_ps(t2, t3, 0x44);
+  out[3] = _mm512_shuffle_ps(t2, t3, 0xEE);
+}
+
+}  // namespace
+
+bool avx512_path_available() {
+  static const bool available = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                                __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
+  return available;
+}
+
+unsigned char* single_echo_points_avx512(const ScanSetup& s, const PacketLanes& in, unsigned char* write) {
+  const LidarPhysics& p = *s.physics;
+  const int n = in.n;
+  const __mmask16 live = n >= kPacket ? 0xffff : static_cast<__mmask16>((1u << n) - 1);
+  const __m512i invalid = _mm512_set1_epi32(static_cast<int>(kNoHit));
+  const __mmask16 hit = _mm512_mask_cmpneq_epi32_mask(live, _mm512_loadu_si512(in.geom_id), invalid);
+  const __m512i face = _mm512_maskz_mov_epi32(hit, _mm512_loadu_si512(in.prim_id));
+  const __m512i word = _mm512_mullo_epi32(face, _mm512_set1_epi32(kFaceWords));
+  const int* iw = reinterpret_cast<const int*>(s.faces);
+  const __m512i label = _mm512_and_si512(
+      _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), hit, word, iw + kLabelWord, 4), _mm512_set1_epi32(0xffff));
+
+  // cos(incidence) from Embree's normal, signal and reach, as cos_incidence() and the portable path.
+  const __m512 nx = _mm512_loadu_ps(in.ng_x), ny = _mm512_loadu_ps(in.ng_y), nz = _mm512_loadu_ps(in.ng_z);
+  const __m512 norm = _mm512_sqrt_ps(
+      _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(nx, nx), _mm512_mul_ps(ny, ny)), _mm512_mul_ps(nz, nz)));
+  const __m512 dot = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(nx, _mm512_loadu_ps(in.dir_x)),
+                                                 _mm512_mul_ps(ny, _mm512_loadu_ps(in.dir_y))),
+                                   _mm512_mul_ps(nz, _mm512_loadu_ps(in.dir_z)));
+  const __m512 cos_incidence =
+      _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(norm, _mm512_setzero_ps(), _CMP_GT_OQ),
+                          _mm512_min_ps(_mm512_set1_ps(1.0f), _mm512_div_ps(_mm512_abs_ps(dot), norm)));
+  const __m512i class_index = _mm512_min_epu32(label, _mm512_set1_epi32(kMaxClasses));
+  const __m512 rho = _mm512_permutex2var_ps(_mm512_load_ps(s.reflectivity), class_index,
+                                            _mm512_load_ps(s.reflectivity + 16));
+  const __m512 signal = _mm512_mul_ps(rho, cos_incidence);
+  // std::min(a, b) is (b < a) ? b : a, which is _mm512_min_ps(b, a), NaN included.
+  const __m512 r_max_sq =
+      _mm512_min_ps(_mm512_set1_ps(s.cap_sq), _mm512_mul_ps(_mm512_set1_ps(s.max_range_sq_per_signal), signal));
+  __m512 r = _mm512_loadu_ps(in.tfar);
+  const __m512 r_sq = _mm512_mul_ps(r, r);
+  __mmask16 keep = _mm512_mask_cmp_ps_mask(hit, r_sq, r_max_sq, _CMP_NGT_UQ);
+
+  // Each beam's counter base, (first + k) * kSlots, for lanes 0-7 and 8-15.
+  const __m512i lane = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
+  const __m512i base_lo = _mm512_mullo_epi64(_mm512_add_epi64(u64(in.first), lane), u64(kSlots));
+  const __m512i base_hi = _mm512_add_epi64(base_lo, u64(8 * kSlots));
+
+  if (p.dropout && keep) {
+    const __mmask16 at_risk =
+        _mm512_mask_cmp_ps_mask(keep, r_max_sq, _mm512_mul_ps(_mm512_set1_ps(40.0f), r_sq), _CMP_LT_OQ);
+    if (at_risk) {
+      // Margins of lanes not at risk may be anything; clamped so their (unused) power is finite.
+      const __m512 margin =
+          _mm512_min_ps(_mm512_max_ps(_mm512_div_ps(r_max_sq, r_sq), _mm512_set1_ps(1.0f)), _mm512_set1_ps(64.0f));
+      const __m512 u = uniform16(counter_bits16(s.seed, base_lo, base_hi, kDropout));
+      keep &= static_cast<__mmask16>(~_mm512_mask_cmp_ps_mask(at_risk, u, half_power16(margin), _CMP_LT_OQ));
+    }
+  }
+  if (s.noisy && keep) {
+    const __m512 sigma = _mm512_add_ps(_mm512_set1_ps(s.sigma0), _mm512_mul_ps(_mm512_set1_ps(s.sigma_per_m), r));
+    r = _mm512_add_ps(r, _mm512_mul_ps(sigma, normal16(counter_bits16(s.seed, base_lo, base_hi, kNoise), s.normal_pairs)));
+  }
+  const __mmask16 advance = _mm512_mask_cmp_ps_mask(keep, r, _mm512_set1_ps(s.min_range), _CMP_NLT_UQ) &
+                            _mm512_cmp_ps_mask(r, _mm512_set1_ps(s.cap), _CMP_NGT_UQ);
+  const int count = __builtin_popcount(advance);
+  if (count == 0) return write;
+
+  // The kept lanes, in order, become points x y z 1 | intensity ring time label | plane_id 0 0 0:
+  // twelve 16-byte... 48 bytes each, 16 points in twelve 64-byte stores. The lanes are first
+  // gathered in the order 0 4 8 12 1 5 9 13 ..., so that the 4 x 4 transposes inside each 128-bit
+  // lane leave points 4r .. 4r+3 in order in vector r; three qword permutes then interleave each
+  // group's heads, truths and plane ids into memory order.
+  const __m512i kept = _mm512_maskz_compress_epi32(advance, _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0));
+  const __m512i order =
+      _mm512_permutexvar_epi32(_mm512_set_epi32(15, 11, 7, 3, 14, 10, 6, 2, 13, 9, 5, 1, 12, 8, 4, 0), kept);
+  const auto take = [order](__m512 v) { return _mm512_permutexvar_ps(order, v); };
+  const __m512 range = take(r);
+  const __m512 zero = _mm512_setzero_ps();
+  __m512 head[4], truth[4], plane[4];
+  transpose4(_mm512_mul_ps(range, take(_mm512_loadu_ps(in.dx))), _mm512_mul_ps(range, take(_mm512_loadu_ps(in.dy))),
+             _mm512_mul_ps(range, take(_mm512_loadu_ps(in.dz))), _mm512_set1_ps(1.0f), head);
+  const __m512i rings = _mm512_cvtepu16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(in.ring)));
+  transpose4(take(_mm512_mul_ps(_mm512_set1_ps(100.0f), signal)), take(_mm512_castsi512_ps(rings)),
+             take(_mm512_loadu_ps(in.time)), take(_mm512_castsi512_ps(label)), truth);
+  const __m512i kept_face = _mm512_permutexvar_epi32(order, face);
+  const __m512i plane_id = _mm512_i32gather_epi32(_mm512_mullo_epi32(kept_face, _mm512_set1_epi32(kFaceWords)),
+                                                  iw + kPlaneWord, 4);
+  transpose4(_mm512_castsi512_ps(plane_id), zero, zero, zero, plane);
+
+  const int words = count * static_cast<int>(kPointBytes / 4);
+  auto* out = reinterpret_cast<float*>(write);
+  for (int g = 0; g < 4 && 16 * 3 * g < words; ++g) {
+    const __m512i h = _mm512_castps_si512(head[g]), t = _mm512_castps_si512(truth[g]), q = _mm512_castps_si512(plane[g]);
+    // [h0 t0 p0 h1] [t1 p1 h2 t2] [p2 h3 t3 p3], in 128-bit chunks of the group's four points.
+    const __m512i chunk[3] = {
+        _mm512_mask_permutexvar_epi64(_mm512_permutex2var_epi64(h, _mm512_set_epi64(3, 2, 0, 0, 9, 8, 1, 0), t), 0x30,
+                                      _mm512_set_epi64(0, 0, 1, 0, 0, 0, 0, 0), q),
+        _mm512_mask_permutexvar_epi64(_mm512_permutex2var_epi64(h, _mm512_set_epi64(13, 12, 5, 4, 0, 0, 11, 10), t), 0x0C,
+                                      _mm512_set_epi64(0, 0, 0, 0, 3, 2, 0, 0), q),
+        _mm512_mask_permutexvar_epi64(_mm512_permutex2var_epi64(h, _mm512_set_epi64(0, 0, 15, 14, 7, 6, 0, 0), t), 0xC3,
+                                      _mm512_set_epi64(7, 6, 0, 0, 0, 0, 5, 4), q)};
+    for (int c = 0; c < 3; ++c) {
+      const int at = 16 * (3 * g + c);
+      const int left = words - at;
+      if (left <= 0) break;
+      if (left >= 16) {
+        _mm512_storeu_si512(out + at, chunk[c]);
+      } else {
+        _mm512_mask_storeu_epi32(out + at, static_cast<__mmask16>((1u << left) - 1), chunk[c]);
+      }
+    }
+  }
+  return write + count * kPointBytes;
+}
+
+}  // namespace granary::sim::detail
