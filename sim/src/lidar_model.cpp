@@ -219,19 +219,24 @@ void BeamGenerator::generate(std::size_t first, int count, float* dx, float* dy,
                              std::uint16_t* ring) const {
   const LidarModel& m = *model_;
   if (m.pattern == ScanPattern::kSpinning) {
+    // Column by column: each run of lasers is a loop the compiler vectorises.
     const std::size_t lasers = laser_cos_.size();
     std::size_t column = first / lasers;
     std::size_t laser = first % lasers;
-    for (int k = 0; k < count; ++k) {
-      dx[k] = laser_cos_[laser] * column_cos_[column];
-      dy[k] = laser_cos_[laser] * column_sin_[column];
-      dz[k] = laser_sin_[laser];
-      time_s[k] = column_time_[column];
-      ring[k] = laser_ring_[laser];
-      if (++laser == lasers) {
-        laser = 0;
-        ++column;
+    for (int k = 0; k < count; ++column, laser = 0) {
+      const int run = static_cast<int>(std::min<std::size_t>(lasers - laser, static_cast<std::size_t>(count - k)));
+      const float cc = column_cos_[column], cs = column_sin_[column], t = column_time_[column];
+      const float* lc = laser_cos_.data() + laser;
+      const float* ls = laser_sin_.data() + laser;
+      const std::uint16_t* lr = laser_ring_.data() + laser;
+      for (int i = 0; i < run; ++i) {
+        dx[k + i] = lc[i] * cc;
+        dy[k + i] = lc[i] * cs;
+        dz[k + i] = ls[i];
+        time_s[k + i] = t;
+        ring[k + i] = lr[i];
       }
+      k += run;
     }
     return;
   }

@@ -21,6 +21,7 @@ namespace {
 using namespace detail;
 
 constexpr std::size_t kBlockBeams = BeamGenerator::kBlock;  // one TBB task
+static_assert(kBlockBeams <= kMaxBlockBeams && kBlockBeams % kPacket == 0);
 constexpr int kMaxSubrays = 16;
 
 struct Echo {
@@ -290,15 +291,9 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
     }
   }
   if (s.single_echo) {
-    auto* bytes = reinterpret_cast<unsigned char*>(write);
-    for (std::size_t at = 0; at < beams; at += kPacket) {
-      const PacketLanes lanes{hit_t + at,     hit_ng_x + at,  hit_ng_y + at,     hit_ng_z + at,   hit_dir_x + at,
-                              hit_dir_y + at, hit_dir_z + at, hit_geom + at,     hit_prim + at,   block_dx + at,
-                              block_dy + at,  block_dz + at,  block_tm + at,     block_ring + at, first_beam + at,
-                              static_cast<int>(std::min<std::size_t>(kPacket, beams - at))};
-      bytes = s.packet_points(s, lanes, bytes);
-    }
-    write = reinterpret_cast<LidarPoint*>(bytes);
+    const PacketLanes block{hit_t,     hit_ng_x,  hit_ng_y, hit_ng_z, hit_dir_x, hit_dir_y, hit_dir_z,  hit_geom,
+                            hit_prim,  block_dx,  block_dy, block_dz, block_tm,  block_ring, first_beam, static_cast<int>(beams)};
+    write = reinterpret_cast<LidarPoint*>(s.packet_points(s, block, reinterpret_cast<unsigned char*>(write)));
   }
   return static_cast<std::size_t>(write - out);
 }

@@ -67,7 +67,11 @@ inline constexpr float kInverseFactorial[kDegree + 1] = {1.0f,         1.0f,    
 // random.hpp's kNormalCells, for the file that cannot include it (packet_physics.cpp asserts it).
 constexpr int kQuantileCells = 4096;
 
-// One traced packet: Embree's lanes (SoA) and the beams' sensor-frame directions, times and rings.
+// The most beams the casting loop hands over at once (BeamGenerator::kBlock, asserted there).
+constexpr int kMaxBlockBeams = 512;
+
+// A traced block of beams: Embree's lanes (SoA) and the beams' sensor-frame directions, times and
+// rings, every array readable up to the next multiple of kPacket past n.
 struct PacketLanes {
   const float* tfar;
   const float* ng_x;  // Embree's geometric normal of the face hit (not unit)
@@ -84,8 +88,8 @@ struct PacketLanes {
   const float* dz;
   const float* time;
   const std::uint16_t* ring;
-  std::size_t first;  // the packet's first beam index in the scan
-  int n;              // live lanes
+  std::size_t first;  // the block's first beam index in the scan
+  int n;              // beams, at most kMaxBlockBeams
 };
 
 // Embree's RTC_INVALID_GEOMETRY_ID (packet_physics.cpp asserts it): a lane that hit nothing.
@@ -94,10 +98,10 @@ constexpr unsigned kNoHit = 0xffffffffu;
 // A LidarPoint as the AVX-512 path writes it: x y z 1 | intensity ring time label | plane_id.
 constexpr std::size_t kPointBytes = 48;
 
-// The common case (one ray and at most one echo per beam) straight from a traced packet to
-// points: writes each of the n lanes' point at `write` (LidarPoints), advancing only past kept
-// ones; returns the end. The portable path, and the same on AVX-512 (AVX512F/DQ/BW/VL), to be
-// called only where avx512_path_available().
+// The common case (one ray and at most one echo per beam) straight from a traced block to
+// points: writes the returning beams' points at `write` (LidarPoints), in beam order; returns the
+// end. The portable path, and the same on AVX-512 (AVX512F/DQ/BW/VL), to be called only where
+// avx512_path_available().
 unsigned char* single_echo_points(const ScanSetup& s, const PacketLanes& lanes, unsigned char* write);
 unsigned char* single_echo_points_avx512(const ScanSetup& s, const PacketLanes& lanes, unsigned char* write);
 // Built with the AVX-512 path and running on a CPU (and OS) that has it.

@@ -13,15 +13,21 @@
 
 namespace granary::sim::detail {
 
-unsigned char* single_echo_points(const ScanSetup& s, const PacketLanes& in, unsigned char* out) {
+namespace {
+
+// One packet of the block: lanes [at, at + 16).
+LidarPoint* packet_points(const ScanSetup& s, const PacketLanes& block, int at, LidarPoint* write) {
   const LidarPhysics& p = *s.physics;
-  const int n = in.n;
+  const int n = std::min(kPacket, block.n - at);
+  const PacketLanes in{block.tfar + at,    block.ng_x + at,  block.ng_y + at,  block.ng_z + at,  block.dir_x + at,
+                       block.dir_y + at,   block.dir_z + at, block.geom_id + at, block.prim_id + at, block.dx + at,
+                       block.dy + at,      block.dz + at,    block.time + at,  block.ring + at,  block.first + at,
+                       n};
   const float* dx = in.dx;
   const float* dy = in.dy;
   const float* dz = in.dz;
   const float* tm = in.time;
   const std::uint16_t* ring = in.ring;
-  LidarPoint* write = reinterpret_cast<LidarPoint*>(out);
   float range[kPacket] = {}, signal[kPacket], cosine[kPacket];
   int face[kPacket], advance[kPacket] = {};
   // Branch-free first, so that the compiler vectorises the square roots and divisions.
@@ -94,6 +100,14 @@ unsigned char* single_echo_points(const ScanSetup& s, const PacketLanes& in, uns
     write += advance[k];
   }
 #endif
+  return write;
+}
+
+}  // namespace
+
+unsigned char* single_echo_points(const ScanSetup& s, const PacketLanes& block, unsigned char* out) {
+  auto* write = reinterpret_cast<LidarPoint*>(out);
+  for (int at = 0; at < block.n; at += kPacket) write = packet_points(s, block, at, write);
   return reinterpret_cast<unsigned char*>(write);
 }
 

@@ -122,25 +122,35 @@ bool avx512_path_available() {
   return available;
 }
 
-unsigned char* single_echo_points_avx512(const ScanSetup& s, const PacketLanes& in, unsigned char* write) {
-  const LidarPhysics& p = *s.physics;
-  const int n = in.n;
+namespace {
+
+// What the stages of one packet hand on to the next.
+struct PacketState {
+  __mmask16 hit, keep, at_risk, advance;
+};
+
+// Stage 1: the face hit, cos(incidence), signal and reach; the lanes in reach and those whose
+// margin puts them at risk of dropout.
+inline PacketState reach(const ScanSetup& s, const PacketLanes& in, int at, float* signal_out, float* r_max_sq_out,
+                         int* label_out) {
+  const int n = in.n - at;
   const __mmask16 live = n >= kPacket ? 0xffff : static_cast<__mmask16>((1u << n) - 1);
   const __m512i invalid = _mm512_set1_epi32(static_cast<int>(kNoHit));
-  const __mmask16 hit = _mm512_mask_cmpneq_epi32_mask(live, _mm512_loadu_si512(in.geom_id), invalid);
-  const __m512i face = _mm512_maskz_mov_epi32(hit, _mm512_loadu_si512(in.prim_id));
-  const __m512i word = _mm512_mullo_epi32(face, _mm512_set1_epi32(kFaceWords));
+  PacketState st{};
+  st.hit = _mm512_mask_cmpneq_epi32_mask(live, _mm512_loadu_si512(in.geom_id + at), invalid);
+  const __m512i face = _mm512_maskz_mov_epi32(st.hit, _mm512_loadu_si512(in.prim_id + at));
   const int* iw = reinterpret_cast<const int*>(s.faces);
   const __m512i label = _mm512_and_si512(
-      _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), hit, word, iw + kLabelWord, 4), _mm512_set1_epi32(0xffff));
-
-  // cos(incidence) from Embree's normal, signal and reach, as cos_incidence() and the portable path.
-  const __m512 nx = _mm512_loadu_ps(in.ng_x), ny = _mm512_loadu_ps(in.ng_y), nz = _mm512_loadu_ps(in.ng_z);
+      _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), st.hit, _mm512_mullo_epi32(face, _mm512_set1_epi32(kFaceWords)),
+                                  iw + kLabelWord, 4),
+      _mm512_set1_epi32(0xffff));
+  // cos(incidence) from Embree's normal, as cos_incidence() in packet_physics.hpp.
+  const __m512 nx = _mm512_loadu_ps(in.ng_x + at), ny = _mm512_loadu_ps(in.ng_y + at), nz = _mm512_loadu_ps(in.ng_z + at);
   const __m512 norm = _mm512_sqrt_ps(
       _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(nx, nx), _mm512_mul_ps(ny, ny)), _mm512_mul_ps(nz, nz)));
-  const __m512 dot = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(nx, _mm512_loadu_ps(in.dir_x)),
-                                                 _mm512_mul_ps(ny, _mm512_loadu_ps(in.dir_y))),
-                                   _mm512_mul_ps(nz, _mm512_loadu_ps(in.dir_z)));
+  const __m512 dot = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(nx, _mm512_loadu_ps(in.dir_x + at)),
+                                                 _mm512_mul_ps(ny, _mm512_loadu_ps(in.dir_y + at))),
+                                   _mm512_mul_ps(nz, _mm512_loadu_ps(in.dir_z + at)));
   const __m512 cos_incidence =
       _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(norm, _mm512_setzero_ps(), _CMP_GT_OQ),
                           _mm512_min_ps(_mm512_set1_ps(1.0f), _mm512_div_ps(_mm512_abs_ps(dot), norm)));
@@ -151,55 +161,72 @@ unsigned char* single_echo_points_avx512(const ScanSetup& s, const PacketLanes& 
   // std::min(a, b) is (b < a) ? b : a, which is _mm512_min_ps(b, a), NaN included.
   const __m512 r_max_sq =
       _mm512_min_ps(_mm512_set1_ps(s.cap_sq), _mm512_mul_ps(_mm512_set1_ps(s.max_range_sq_per_signal), signal));
-  __m512 r = _mm512_loadu_ps(in.tfar);
+  const __m512 r = _mm512_loadu_ps(in.tfar + at);
   const __m512 r_sq = _mm512_mul_ps(r, r);
-  __mmask16 keep = _mm512_mask_cmp_ps_mask(hit, r_sq, r_max_sq, _CMP_NGT_UQ);
+  st.keep = _mm512_mask_cmp_ps_mask(st.hit, r_sq, r_max_sq, _CMP_NGT_UQ);
+  st.at_risk = _mm512_mask_cmp_ps_mask(st.keep, r_max_sq, _mm512_mul_ps(_mm512_set1_ps(40.0f), r_sq), _CMP_LT_OQ);
+  _mm512_store_ps(signal_out, signal);
+  _mm512_store_ps(r_max_sq_out, r_max_sq);
+  _mm512_store_si512(label_out, label);
+  return st;
+}
 
+// Stage 2: dropout and range noise, from the beams' counter-based draws; the lanes that return.
+inline void draw(const ScanSetup& s, const PacketLanes& in, int at, const float* r_max_sq, PacketState& st,
+                 float* range_out) {
+  const LidarPhysics& p = *s.physics;
+  __m512 r = _mm512_loadu_ps(in.tfar + at);
   // Each beam's counter base, (first + k) * kSlots, for lanes 0-7 and 8-15.
   const __m512i lane = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
-  const __m512i base_lo = _mm512_mullo_epi64(_mm512_add_epi64(u64(in.first), lane), u64(kSlots));
+  const __m512i base_lo = _mm512_mullo_epi64(_mm512_add_epi64(u64(in.first + at), lane), u64(kSlots));
   const __m512i base_hi = _mm512_add_epi64(base_lo, u64(8 * kSlots));
-
-  if (p.dropout && keep) {
-    const __mmask16 at_risk =
-        _mm512_mask_cmp_ps_mask(keep, r_max_sq, _mm512_mul_ps(_mm512_set1_ps(40.0f), r_sq), _CMP_LT_OQ);
-    if (at_risk) {
-      // Margins of lanes not at risk may be anything; clamped so their (unused) power is finite.
-      const __m512 margin =
-          _mm512_min_ps(_mm512_max_ps(_mm512_div_ps(r_max_sq, r_sq), _mm512_set1_ps(1.0f)), _mm512_set1_ps(64.0f));
-      const __m512 u = uniform16(counter_bits16(s.seed, base_lo, base_hi, kDropout));
-      keep &= static_cast<__mmask16>(~_mm512_mask_cmp_ps_mask(at_risk, u, half_power16(margin), _CMP_LT_OQ));
-    }
+  if (p.dropout && st.at_risk) {
+    // Margins of lanes not at risk may be anything; clamped so their (unused) power is finite.
+    const __m512 margin = _mm512_min_ps(
+        _mm512_max_ps(_mm512_div_ps(_mm512_load_ps(r_max_sq), _mm512_mul_ps(r, r)), _mm512_set1_ps(1.0f)),
+        _mm512_set1_ps(64.0f));
+    const __m512 u = uniform16(counter_bits16(s.seed, base_lo, base_hi, kDropout));
+    st.keep &= static_cast<__mmask16>(~_mm512_mask_cmp_ps_mask(st.at_risk, u, half_power16(margin), _CMP_LT_OQ));
   }
-  if (s.noisy && keep) {
+  if (s.noisy && st.keep) {
     const __m512 sigma = _mm512_add_ps(_mm512_set1_ps(s.sigma0), _mm512_mul_ps(_mm512_set1_ps(s.sigma_per_m), r));
     r = _mm512_add_ps(r, _mm512_mul_ps(sigma, normal16(counter_bits16(s.seed, base_lo, base_hi, kNoise), s.normal_pairs)));
   }
-  const __mmask16 advance = _mm512_mask_cmp_ps_mask(keep, r, _mm512_set1_ps(s.min_range), _CMP_NLT_UQ) &
-                            _mm512_cmp_ps_mask(r, _mm512_set1_ps(s.cap), _CMP_NGT_UQ);
-  const int count = __builtin_popcount(advance);
-  if (count == 0) return write;
+  st.advance = _mm512_mask_cmp_ps_mask(st.keep, r, _mm512_set1_ps(s.min_range), _CMP_NLT_UQ) &
+               _mm512_cmp_ps_mask(r, _mm512_set1_ps(s.cap), _CMP_NGT_UQ);
+  _mm512_store_ps(range_out, r);
+}
 
-  // The kept lanes, in order, become points x y z 1 | intensity ring time label | plane_id 0 0 0:
-  // twelve 16-byte... 48 bytes each, 16 points in twelve 64-byte stores. The lanes are first
-  // gathered in the order 0 4 8 12 1 5 9 13 ..., so that the 4 x 4 transposes inside each 128-bit
-  // lane leave points 4r .. 4r+3 in order in vector r; three qword permutes then interleave each
-  // group's heads, truths and plane ids into memory order.
-  const __m512i kept = _mm512_maskz_compress_epi32(advance, _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0));
-  const __m512i order =
-      _mm512_permutexvar_epi32(_mm512_set_epi32(15, 11, 7, 3, 14, 10, 6, 2, 13, 9, 5, 1, 12, 8, 4, 0), kept);
+// Stage 3: the returning lanes, in order, become points x y z 1 | intensity ring time label |
+// plane_id 0 0 0 (48 bytes; 16 points in twelve 64-byte stores). The lanes are first taken in
+// the order 0 4 8 12 1 5 9 13 ..., so that the 4 x 4 transposes inside each 128-bit lane leave
+// points 4r .. 4r+3 in order in vector r; three qword permutes then interleave each group's
+// heads, truths and plane ids into memory order.
+inline unsigned char* points(const ScanSetup& s, const PacketLanes& in, int at, const PacketState& st,
+                             const float* range_in, const float* signal_in, const int* label_in, unsigned char* write) {
+  const int count = __builtin_popcount(st.advance);
+  if (count == 0) return write;
+  const __m512i kept =
+      _mm512_maskz_compress_epi32(st.advance, _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0));
+  const __m512i sigma = _mm512_set_epi32(15, 11, 7, 3, 14, 10, 6, 2, 13, 9, 5, 1, 12, 8, 4, 0);
+  const __m512i order = _mm512_permutexvar_epi32(sigma, kept);
+  // Position i holds kept point sigma(i): a point only where sigma(i) < count.
+  const __mmask16 filled = _mm512_cmplt_epi32_mask(sigma, _mm512_set1_epi32(count));
   const auto take = [order](__m512 v) { return _mm512_permutexvar_ps(order, v); };
-  const __m512 range = take(r);
+  const __m512 range = take(_mm512_load_ps(range_in));
   const __m512 zero = _mm512_setzero_ps();
   __m512 head[4], truth[4], plane[4];
-  transpose4(_mm512_mul_ps(range, take(_mm512_loadu_ps(in.dx))), _mm512_mul_ps(range, take(_mm512_loadu_ps(in.dy))),
-             _mm512_mul_ps(range, take(_mm512_loadu_ps(in.dz))), _mm512_set1_ps(1.0f), head);
-  const __m512i rings = _mm512_cvtepu16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(in.ring)));
-  transpose4(take(_mm512_mul_ps(_mm512_set1_ps(100.0f), signal)), take(_mm512_castsi512_ps(rings)),
-             take(_mm512_loadu_ps(in.time)), take(_mm512_castsi512_ps(label)), truth);
-  const __m512i kept_face = _mm512_permutexvar_epi32(order, face);
-  const __m512i plane_id = _mm512_i32gather_epi32(_mm512_mullo_epi32(kept_face, _mm512_set1_epi32(kFaceWords)),
-                                                  iw + kPlaneWord, 4);
+  transpose4(_mm512_mul_ps(range, take(_mm512_loadu_ps(in.dx + at))), _mm512_mul_ps(range, take(_mm512_loadu_ps(in.dy + at))),
+             _mm512_mul_ps(range, take(_mm512_loadu_ps(in.dz + at))), _mm512_set1_ps(1.0f), head);
+  const __m512i rings = _mm512_cvtepu16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(in.ring + at)));
+  transpose4(take(_mm512_mul_ps(_mm512_set1_ps(100.0f), _mm512_load_ps(signal_in))), take(_mm512_castsi512_ps(rings)),
+             take(_mm512_loadu_ps(in.time + at)), take(_mm512_load_ps(reinterpret_cast<const float*>(label_in))), truth);
+  const __m512i kept_face = _mm512_permutexvar_epi32(order, _mm512_loadu_si512(in.prim_id + at));
+  const int* iw = reinterpret_cast<const int*>(s.faces);
+  // Positions past the kept points hold lane 0's face, a hit or not: gather only the kept.
+  const __m512i plane_id = _mm512_mask_i32gather_epi32(
+      _mm512_setzero_si512(), filled,
+      _mm512_mullo_epi32(kept_face, _mm512_set1_epi32(kFaceWords)), iw + kPlaneWord, 4);
   transpose4(_mm512_castsi512_ps(plane_id), zero, zero, zero, plane);
 
   const int words = count * static_cast<int>(kPointBytes / 4);
@@ -215,17 +242,41 @@ unsigned char* single_echo_points_avx512(const ScanSetup& s, const PacketLanes& 
         _mm512_mask_permutexvar_epi64(_mm512_permutex2var_epi64(h, _mm512_set_epi64(0, 0, 15, 14, 7, 6, 0, 0), t), 0xC3,
                                       _mm512_set_epi64(7, 6, 0, 0, 0, 0, 5, 4), q)};
     for (int c = 0; c < 3; ++c) {
-      const int at = 16 * (3 * g + c);
-      const int left = words - at;
+      const int first_word = 16 * (3 * g + c);
+      const int left = words - first_word;
       if (left <= 0) break;
       if (left >= 16) {
-        _mm512_storeu_si512(out + at, chunk[c]);
+        _mm512_storeu_si512(out + first_word, chunk[c]);
       } else {
-        _mm512_mask_storeu_epi32(out + at, static_cast<__mmask16>((1u << left) - 1), chunk[c]);
+        _mm512_mask_storeu_epi32(out + first_word, static_cast<__mmask16>((1u << left) - 1), chunk[c]);
       }
     }
   }
   return write + count * kPointBytes;
+}
+
+}  // namespace
+
+// Stage by stage over the block's packets: each stage's packets are independent of one another,
+// so the core overlaps their gathers and long chains instead of waiting on each in turn.
+unsigned char* single_echo_points_avx512(const ScanSetup& s, const PacketLanes& block, unsigned char* write) {
+  alignas(64) float signal[kMaxBlockBeams], r_max_sq[kMaxBlockBeams], range[kMaxBlockBeams];
+  alignas(64) int label[kMaxBlockBeams];
+  PacketState state[kMaxBlockBeams / kPacket];
+  const int packets = (block.n + kPacket - 1) / kPacket;
+  for (int k = 0; k < packets; ++k) {
+    const int at = k * kPacket;
+    state[k] = reach(s, block, at, signal + at, r_max_sq + at, label + at);
+  }
+  for (int k = 0; k < packets; ++k) {
+    const int at = k * kPacket;
+    if (state[k].keep) draw(s, block, at, r_max_sq + at, state[k], range + at);
+  }
+  for (int k = 0; k < packets; ++k) {
+    const int at = k * kPacket;
+    if (state[k].keep) write = points(s, block, at, state[k], range + at, signal + at, label + at, write);
+  }
+  return write;
 }
 
 }  // namespace granary::sim::detail
