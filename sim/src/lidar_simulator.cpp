@@ -345,24 +345,32 @@ void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/,
   const std::size_t blocks = (beams + kBlockBeams - 1) / kBlockBeams;
   // Growing from the previous frame's size initialises only the new tail.
   scan.points.resize(beams * s.echoes_per_beam);
-  // Each block writes into its own slots; the gaps its lost beams leave are closed in block order
-  // as soon as the blocks before it are done, while its points are still in cache (one pass over
-  // the whole cloud after the loop cost as much again).
+  // A block that starts once every block before it is in place writes straight after them (on
+  // one thread, every block); any other writes into its own slots, and the gaps its lost beams
+  // leave are closed in block order as soon as the blocks before it are done, while its points
+  // are still in cache.
   std::vector<std::size_t> counts(blocks, 0);
-  std::vector<char> done(blocks, 0);
-  std::size_t frontier = 0;  // the first block not yet moved into place
+  std::vector<char> done(blocks, 0), in_place(blocks, 0);
+  std::size_t frontier = 0;  // the first block not yet in place
   std::size_t size = 0;      // points in place
   std::mutex frontier_mutex;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t b = r.begin(); b != r.end(); ++b) {
       const std::size_t first = b * kBlockBeams;
       const std::size_t n = std::min(kBlockBeams, beams - first);
-      counts[b] = trace_block(caster, gen, request, s, first, n, scan.points.data() + first * s.echoes_per_beam);
+      LidarPoint* out = scan.points.data() + first * s.echoes_per_beam;
+      {
+        const std::lock_guard<std::mutex> lock(frontier_mutex);
+        // `size` only moves once this block is done; what it writes past its points lies below
+        // the next block's slots.
+        if (frontier == b) in_place[b] = 1, out = scan.points.data() + size;
+      }
+      counts[b] = trace_block(caster, gen, request, s, first, n, out);
       const std::lock_guard<std::mutex> lock(frontier_mutex);
       done[b] = 1;
       for (; frontier < blocks && done[frontier]; ++frontier) {
         const std::size_t from = frontier * kBlockBeams * s.echoes_per_beam;
-        if (from != size) {
+        if (!in_place[frontier] && from != size) {
           std::memmove(static_cast<void*>(&scan.points[size]), &scan.points[from], counts[frontier] * sizeof(LidarPoint));
         }
         size += counts[frontier];
