@@ -25,6 +25,7 @@ granary_test_binary(sim_tests
   sim/lidar_catalogue_test.cpp
   sim/lidar_physics_test.cpp
   sim/motion_test.cpp
+  sim/random_test.cpp
   sim/rig_test.cpp
   sim/render_test.cpp)
 granary_test_binary(registration_tests

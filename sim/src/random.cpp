@@ -33,6 +33,9 @@ const float* normal_quantile_pairs() {
 
 double normal_tail(std::uint64_t bits) {  // the two outermost cells, exactly
   const auto cell = static_cast<int>(bits >> 52);
+  // The upper cell by symmetry: (cell + frac) / kCells itself can round to 1, whose quantile is
+  // infinite; 1 - frac is exact.
+  if (cell == kCells - 1) return -quantile((1.0 - frac_of(bits)) / kCells);
   return quantile((cell + frac_of(bits)) / kCells);
 }
 
