@@ -2,12 +2,11 @@
 // step is the portable path's (packet_physics.cpp) in the same order and precision, lane-wise:
 // face records and normal quantiles by gathers, the counter-based draws by 64-bit multiplies
 // (AVX512DQ), the two outermost quantile cells (1 draw in 2048) by the same scalar function.
-// This file is built with -ffp-contract=off, so no multiply-add is fused.
+// Like the whole library this file is built with -ffp-contract=off: no multiply-add is fused.
 #include <immintrin.h>
 
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 
 #include "packet_kernel.hpp"
 
@@ -208,10 +207,10 @@ inline unsigned char* points(const ScanSetup& s, const PacketLanes& in, int at, 
   if (count == 0) return write;
   const __m512i kept =
       _mm512_maskz_compress_epi32(st.advance, _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0));
-  const __m512i sigma = _mm512_set_epi32(15, 11, 7, 3, 14, 10, 6, 2, 13, 9, 5, 1, 12, 8, 4, 0);
-  const __m512i order = _mm512_permutexvar_epi32(sigma, kept);
-  // Position i holds kept point sigma(i): a point only where sigma(i) < count.
-  const __mmask16 filled = _mm512_cmplt_epi32_mask(sigma, _mm512_set1_epi32(count));
+  const __m512i lane_order = _mm512_set_epi32(15, 11, 7, 3, 14, 10, 6, 2, 13, 9, 5, 1, 12, 8, 4, 0);
+  const __m512i order = _mm512_permutexvar_epi32(lane_order, kept);
+  // Position i holds kept point lane_order[i]: a point only where that is below count.
+  const __mmask16 filled = _mm512_cmplt_epi32_mask(lane_order, _mm512_set1_epi32(count));
   const auto take = [order](__m512 v) { return _mm512_permutexvar_ps(order, v); };
   const __m512 range = take(_mm512_load_ps(range_in));
   const __m512 zero = _mm512_setzero_ps();
