@@ -55,6 +55,36 @@ inline void cos_sinc_of_squared_f(float x2, float& c, float& sinc) {
   }
 }
 
+// Pass 2 of the Risley beams: unit directions from the deflections (u, v). Also built for
+// AVX-512 (16 lanes a step instead of SSE2's 4) and chosen at run time: the same operations in
+// the same order, and no contraction in this library, so the same floats
+// (LidarSimulatorTest.TheAvx512AndPortablePathsGiveTheSameCloud).
+__attribute__((always_inline)) inline void risley_directions(const float* u, const float* v, int m, float* axial,
+                                                             float* across1, float* across2) {
+  for (int k = 0; k < m; ++k) {
+    float c, sinc;
+    cos_sinc_of_squared_f(u[k] * u[k] + v[k] * v[k], c, sinc);
+    axial[k] = c;
+    across1[k] = sinc * u[k];
+    across2[k] = sinc * v[k];
+  }
+}
+void risley_directions_portable(const float* u, const float* v, int m, float* axial, float* across1, float* across2) {
+  risley_directions(u, v, m, axial, across1, across2);
+}
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx512f"))) void risley_directions_avx512(const float* u, const float* v, int m, float* axial,
+                                                                 float* across1, float* across2) {
+  risley_directions(u, v, m, axial, across1, across2);
+}
+bool risley_avx512_available() { return __builtin_cpu_supports("avx512f"); }
+#else
+void risley_directions_avx512(const float* u, const float* v, int m, float* axial, float* across1, float* across2) {
+  risley_directions(u, v, m, axial, across1, across2);
+}
+bool risley_avx512_available() { return false; }
+#endif
+
 }  // namespace
 
 double RisleyPrism::deviation() const {
@@ -157,7 +187,8 @@ Eigen::Vector3d risley_direction(const RisleyPattern& r, double d1, double d2, s
 
 }  // namespace
 
-BeamGenerator::BeamGenerator(const LidarModel& model, const AzimuthWindow& window) : model_(&model) {
+BeamGenerator::BeamGenerator(const LidarModel& model, const AzimuthWindow& window, bool vectorised)
+    : model_(&model), avx512_(vectorised && risley_avx512_available()) {
   model.validate();
   if (model.pattern == ScanPattern::kSpinning) {
     const auto& s = model.spinning;
@@ -274,22 +305,23 @@ void BeamGenerator::generate(std::size_t first, int count, float* dx, float* dy,
   const double a2 = 2 * kPi * r.prism2.rate_hz * t0 + r.prism2.phase_rad;
   double c1 = std::cos(a1), s1 = std::sin(a1), c2 = std::cos(a2), s2 = std::sin(a2);
   const double cw1 = step1_.x(), sw1 = step1_.y(), cw2 = step2_.x(), sw2 = step2_.y();
-  for (int chunk = 0; chunk < count; chunk += 16) {
-    const int m = std::min(16, count - chunk);
-    float* cdx = dx + chunk;
-    float* cdy = dy + chunk;
-    float* cdz = dz + chunk;
-    float* ctime = time_s + chunk;
-    std::uint16_t* cring = ring + chunk;
-    // Pass 1: the rotating deflections (a cheap recurrence); pass 2: the directions (independent
-    // polynomials, which the compiler vectorises).
-    float u[16], v[16];
+  // Pass 1: the rotating deflections, a recurrence shot by shot (its products once a shot);
+  // pass 2: the directions, independent polynomials the compiler vectorises.
+  constexpr int kChunk = static_cast<int>(kBlock);
+  float u[kChunk], v[kChunk];
+  float* axial = z_up ? dz : dx;
+  float* across1 = z_up ? dx : dy;
+  float* across2 = z_up ? dy : dz;
+  for (int chunk = 0; chunk < count; chunk += kChunk) {
+    const int m = std::min(kChunk, count - chunk);
+    double p1 = dev1_ * c1, p2 = dev2_ * c2, q1 = dev1_ * s1, q2 = dev2_ * s2;
+    float t = static_cast<float>(static_cast<double>(shot) * shot_dt_s_);
     for (int k = 0; k < m; ++k) {
       const Eigen::Vector2d& e = r.emitter_offsets_rad[emitter];
-      u[k] = static_cast<float>(e.x() + dev1_ * c1 + dev2_ * c2);
-      v[k] = static_cast<float>(e.y() + dev1_ * s1 + dev2_ * s2);
-      ctime[k] = static_cast<float>(static_cast<double>(shot) * shot_dt_s_);
-      cring[k] = static_cast<std::uint16_t>(emitter);
+      u[k] = static_cast<float>(e.x() + p1 + p2);
+      v[k] = static_cast<float>(e.y() + q1 + q2);
+      time_s[chunk + k] = t;
+      ring[chunk + k] = static_cast<std::uint16_t>(emitter);
       if (++emitter == emitters_) {
         emitter = 0;
         ++shot;
@@ -299,18 +331,12 @@ void BeamGenerator::generate(std::size_t first, int count, float* dx, float* dy,
         const double n2 = c2 * cw2 - s2 * sw2;
         s2 = s2 * cw2 + c2 * sw2;
         c2 = n2;
+        p1 = dev1_ * c1, p2 = dev2_ * c2, q1 = dev1_ * s1, q2 = dev2_ * s2;
+        t = static_cast<float>(static_cast<double>(shot) * shot_dt_s_);
       }
     }
-    float* axial = z_up ? cdz : cdx;
-    float* across1 = z_up ? cdx : cdy;
-    float* across2 = z_up ? cdy : cdz;
-    for (int k = 0; k < m; ++k) {
-      float c, sinc;
-      cos_sinc_of_squared_f(u[k] * u[k] + v[k] * v[k], c, sinc);
-      axial[k] = c;
-      across1[k] = sinc * u[k];
-      across2[k] = sinc * v[k];
-    }
+    (avx512_ ? risley_directions_avx512 : risley_directions_portable)(u, v, m, axial + chunk, across1 + chunk,
+                                                                      across2 + chunk);
   }
 }
 

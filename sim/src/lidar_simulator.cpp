@@ -311,7 +311,7 @@ Scan simulate_scan(const RayCaster& caster, const scenes::Scene& scene, const Sc
 void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/, const ScanRequest& request,
                         Scan& scan) {
   const LidarModel& model = request.model;
-  const BeamGenerator gen(model, request.window);  // validates the model
+  const BeamGenerator gen(model, request.window, request.simd == Simd::kAuto);  // validates the model
   const LidarPhysics& p = model.physics;
 
   ScanSetup s;

@@ -109,9 +109,10 @@ TEST_F(LidarSimulatorTest, SameSeedSameScanWhateverTheThreadCount) {
   EXPECT_NE(three[0].getVector3fMap(), one[0].getVector3fMap());
 }
 
-// The AVX-512 packet path against the portable one: every field of every point, bit for bit,
-// over sensors of each pattern and physics that exercise each branch (range-growing noise, the
-// normal quantile's tail cells, heavy dropout near the range limit, the blind zone).
+// The AVX-512 paths (the packet physics, the Risley directions) against the portable ones: every
+// field of every point, bit for bit, over sensors of each pattern and physics that exercise each
+// branch (range-growing noise, the normal quantile's tail cells, heavy dropout near the range
+// limit, the blind zone).
 TEST_F(LidarSimulatorTest, TheAvx512AndPortablePathsGiveTheSameCloud) {
   if (!avx512_available()) GTEST_SKIP() << "this CPU has no AVX-512: only the portable path runs";
   struct Variant {

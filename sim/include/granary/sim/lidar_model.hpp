@@ -87,7 +87,9 @@ struct AzimuthWindow {
 // ray-casting loop: per-column tables for spinning sensors, per-block prism rotations for Risley.
 class BeamGenerator {
  public:
-  explicit BeamGenerator(const LidarModel& model, const AzimuthWindow& window = {});
+  // `vectorised`: the Risley directions on AVX-512 where the CPU has it (the same floats as
+  // without; false is for the test that shows it).
+  explicit BeamGenerator(const LidarModel& model, const AzimuthWindow& window = {}, bool vectorised = true);
   // Beams are generated, and traced, in blocks of kBlock from multiples of kBlock: the unit of
   // parallel work, so that a beam never depends on the thread count.
   static constexpr std::size_t kBlock = 512;
@@ -99,6 +101,7 @@ class BeamGenerator {
  private:
   const LidarModel* model_;
   std::size_t size_ = 0;
+  bool avx512_ = false;
   // spinning
   std::vector<float> column_cos_, column_sin_, column_time_;
   std::vector<float> laser_cos_, laser_sin_;

@@ -15,9 +15,10 @@
 
 namespace granary::sim {
 
-// Which implementation runs the common single-echo packet path: kAuto takes the AVX-512 one where
-// the CPU has it (avx512_available()), kScalar the portable one. Both give the same cloud bit for
-// bit; kScalar is there to show it (tests) and to time the difference (benchmarks).
+// Which implementations run the common single-echo packet path and the Risley beam directions:
+// kAuto takes the AVX-512 ones where the CPU has it (avx512_available()), kScalar the portable
+// ones. Both give the same cloud bit for bit; kScalar is there to show it (tests) and to time the
+// difference (benchmarks).
 enum class Simd { kAuto, kScalar };
 bool avx512_available();
 
