@@ -55,6 +55,21 @@ inline void cos_sinc_of_squared_f(float x2, float& c, float& sinc) {
   }
 }
 
+// A run of one column's lasers; the outputs never alias the tables, which lets the compiler
+// vectorise it.
+void spinning_column(const float* __restrict laser_cos, const float* __restrict laser_sin,
+                     const std::uint16_t* __restrict laser_ring, float column_cos, float column_sin, float time, int run,
+                     float* __restrict dx, float* __restrict dy, float* __restrict dz, float* __restrict time_s,
+                     std::uint16_t* __restrict ring) {
+  for (int i = 0; i < run; ++i) {
+    dx[i] = laser_cos[i] * column_cos;
+    dy[i] = laser_cos[i] * column_sin;
+    dz[i] = laser_sin[i];
+    time_s[i] = time;
+    ring[i] = laser_ring[i];
+  }
+}
+
 // Pass 2 of the Risley beams: unit directions from the deflections (u, v). Also built for
 // AVX-512 (16 lanes a step instead of SSE2's 4) and chosen at run time: the same operations in
 // the same order, and no contraction in this library, so the same floats
@@ -257,16 +272,8 @@ void BeamGenerator::generate(std::size_t first, int count, float* dx, float* dy,
     for (int k = 0; k < count; ++column, laser = 0) {
       const int run = static_cast<int>(std::min<std::size_t>(lasers - laser, static_cast<std::size_t>(count - k)));
       const float cc = column_cos_[column], cs = column_sin_[column], t = column_time_[column];
-      const float* lc = laser_cos_.data() + laser;
-      const float* ls = laser_sin_.data() + laser;
-      const std::uint16_t* lr = laser_ring_.data() + laser;
-      for (int i = 0; i < run; ++i) {
-        dx[k + i] = lc[i] * cc;
-        dy[k + i] = lc[i] * cs;
-        dz[k + i] = ls[i];
-        time_s[k + i] = t;
-        ring[k + i] = lr[i];
-      }
+      spinning_column(laser_cos_.data() + laser, laser_sin_.data() + laser, laser_ring_.data() + laser, cc, cs, t, run,
+                      dx + k, dy + k, dz + k, time_s + k, ring + k);
       k += run;
     }
     return;
