@@ -95,20 +95,6 @@ void BM_SimulatePortable(benchmark::State& state, const std::string& model) {
 
 enum class Api { k1, k8, k16, k1M };
 
-// The ray fields Embree only reads (tnear, time, mask, id, flags), once per block, as the
-// simulator sets them: rtcIntersect writes only tfar and the hit of a traced ray.
-template <int N, class Packet>
-void fill_constant(Packet& rh) {
-  for (int k = 0; k < N; ++k) {
-    rh.ray.tnear[k] = 0.0f;
-    rh.ray.time[k] = 0.0f;
-    rh.ray.mask[k] = 0xffffffffu;
-    rh.ray.id[k] = static_cast<unsigned>(k);
-    rh.ray.flags[k] = 0;
-    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-  }
-}
-
 template <int N, class Packet>
 void fill(Packet& rh, const Rays& r, std::size_t first, int* valid) {
   if (first + N <= r.size()) {  // a full packet: contiguous copies
@@ -154,7 +140,7 @@ void trace_bare(const Rays& r, Api api, std::vector<float>& range, std::vector<u
       if (api == Api::k16) {
         alignas(64) RTCRayHit16 rh;
         alignas(64) int valid[16];
-        fill_constant<16>(rh);
+        sim::set_read_only_ray_fields<16>(rh);  // once per block, as the simulator does
         for (std::size_t first = begin; first < end; first += 16) {
           fill<16>(rh, r, first, valid);
           rtcIntersect16(valid, scene, &context, &rh);
@@ -163,7 +149,7 @@ void trace_bare(const Rays& r, Api api, std::vector<float>& range, std::vector<u
       } else if (api == Api::k8) {
         alignas(32) RTCRayHit8 rh;
         alignas(32) int valid[8];
-        fill_constant<8>(rh);
+        sim::set_read_only_ray_fields<8>(rh);
         for (std::size_t first = begin; first < end; first += 8) {
           fill<8>(rh, r, first, valid);
           rtcIntersect8(valid, scene, &context, &rh);

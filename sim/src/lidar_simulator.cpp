@@ -110,18 +110,10 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
   for (std::size_t k = beams; k < kBlockBeams && k % kPacket != 0; ++k) {
     block_dx[k] = 1, block_dy[k] = 0, block_dz[k] = 0, block_tm[k] = 0, block_ring[k] = 0;
   }
-  // Embree writes only tfar and the hit of a traced ray (rtcIntersect1/16 docs): the other ray
-  // fields are set once per block, tfar and geomID per packet.
+  // The ray fields Embree only reads once per block; tfar, geomID and the rays per packet.
   alignas(64) RTCRayHit16 rh;
   alignas(64) int valid[kPacket];
-  for (int k = 0; k < kPacket; ++k) {
-    rh.ray.tnear[k] = 0.0f;
-    rh.ray.time[k] = 0.0f;
-    rh.ray.mask[k] = 0xffffffffu;
-    rh.ray.id[k] = static_cast<unsigned>(k);
-    rh.ray.flags[k] = 0;
-    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-  }
+  set_read_only_ray_fields<kPacket>(rh);
   float wx[kPacket], wy[kPacket], wz[kPacket], ox[kPacket], oy[kPacket], oz[kPacket];
   float e1[kPacket][3], e2[kPacket][3];
   float hit_range[kPacket][kMaxSubrays], hit_cos[kPacket][kMaxSubrays];
@@ -267,7 +259,7 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
           const float r_sq = range * range;
           if (r_sq > r_max_sq) continue;
           if (p.dropout) {
-            // Margin (r_max / r)^2 >= 1; beyond 40 the loss probability 0.5^margin is nil.
+            // Margin (r_max / r)^2 >= 1; no draw beyond kDropoutMarginLimit.
             if (dropout_threshold_applies(r_max_sq, r_sq) &&
                 uniform01f_from_bits(counter_bits(s.seed, base + kDropout + j)) < half_power(r_max_sq / r_sq)) {
               continue;

@@ -64,6 +64,10 @@ inline constexpr float kInverseFactorial[kDegree + 1] = {1.0f,         1.0f,    
                                                          1.0f / 24,    1.0f / 120,    1.0f / 720,    1.0f / 5040};
 }  // namespace half_power_terms
 
+// Dropout draws only where the signal margin (r_max / r)^2 is below this: beyond, the loss
+// probability 0.5^margin is under 1e-12.
+constexpr float kDropoutMarginLimit = 40.0f;
+
 // random.hpp's kNormalCells, for the file that cannot include it (packet_physics.cpp asserts it).
 constexpr int kQuantileCells = 4096;
 

@@ -32,8 +32,8 @@ inline float reflectivity_of(const ScanSetup& s, int face) {
 }
 
 // Loss by dropout of a return at range^2 r_sq whose reach^2 is r_max_sq >= r_sq: probability
-// 0.5^(r_max_sq / r_sq); beyond a margin of 40 the loss is nil and no draw is made.
-inline bool dropout_threshold_applies(float r_max_sq, float r_sq) { return r_max_sq < 40.0f * r_sq; }
+// 0.5^(r_max_sq / r_sq), drawn for only below kDropoutMarginLimit.
+inline bool dropout_threshold_applies(float r_max_sq, float r_sq) { return r_max_sq < kDropoutMarginLimit * r_sq; }
 
 // |cos| of the angle between a unit direction and a face's (not unit) normal; 0 for a
 // degenerate face. The AVX-512 path computes it in the same order.

@@ -163,7 +163,7 @@ inline PacketState reach(const ScanSetup& s, const PacketLanes& in, int at, floa
   const __m512 r = _mm512_loadu_ps(in.tfar + at);
   const __m512 r_sq = _mm512_mul_ps(r, r);
   st.keep = _mm512_mask_cmp_ps_mask(st.hit, r_sq, r_max_sq, _CMP_NGT_UQ);
-  st.at_risk = _mm512_mask_cmp_ps_mask(st.keep, r_max_sq, _mm512_mul_ps(_mm512_set1_ps(40.0f), r_sq), _CMP_LT_OQ);
+  st.at_risk = _mm512_mask_cmp_ps_mask(st.keep, r_max_sq, _mm512_mul_ps(_mm512_set1_ps(kDropoutMarginLimit), r_sq), _CMP_LT_OQ);
   _mm512_store_ps(signal_out, signal);
   _mm512_store_ps(r_max_sq_out, r_max_sq);
   _mm512_store_si512(label_out, label);

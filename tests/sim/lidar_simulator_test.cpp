@@ -114,7 +114,15 @@ TEST_F(LidarSimulatorTest, SameSeedSameScanWhateverTheThreadCount) {
 // branch (range-growing noise, the normal quantile's tail cells, heavy dropout near the range
 // limit, the blind zone).
 TEST_F(LidarSimulatorTest, TheAvx512AndPortablePathsGiveTheSameCloud) {
-  if (!avx512_available()) GTEST_SKIP() << "this CPU has no AVX-512: only the portable path runs";
+  // The dispatch follows the CPU: on one without AVX-512 the comparison below runs the portable
+  // path twice, and what it shows is that Simd::kAuto then falls back to it.
+#if defined(__x86_64__)
+  const bool cpu_has_avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                              __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
+#else
+  const bool cpu_has_avx512 = false;
+#endif
+  ASSERT_EQ(avx512_available(), cpu_has_avx512);
   struct Variant {
     const char* name;
     void (*apply)(LidarPhysics&);

@@ -53,6 +53,21 @@ struct FaceRecord {
 };
 static_assert(sizeof(FaceRecord) == 8);
 
+// Sets the fields of an N-ray Embree packet that a trace only reads (tnear 0, time 0, every mask
+// bit, lane ids, no flags, no instance). rtcIntersect1/8/16 write only tfar and the hit, so a
+// packet reused trace after trace needs them once; tfar, geomID and the rays per trace.
+template <int N, class Packet>
+void set_read_only_ray_fields(Packet& packet) {
+  for (int k = 0; k < N; ++k) {
+    packet.ray.tnear[k] = 0.0f;
+    packet.ray.time[k] = 0.0f;
+    packet.ray.mask[k] = 0xffffffffu;
+    packet.ray.id[k] = static_cast<unsigned>(k);
+    packet.ray.flags[k] = 0;
+    packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+}
+
 struct Ray {
   Eigen::Vector3f origin = Eigen::Vector3f::Zero();
   Eigen::Vector3f direction = Eigen::Vector3f::UnitX();  // unit length
