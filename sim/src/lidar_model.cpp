@@ -56,8 +56,8 @@ inline void cos_sinc_of_squared_f(float x2, float& c, float& sinc) {
 }
 
 // A run of one column's lasers; the outputs never alias the tables, which lets the compiler
-// vectorise it.
-void spinning_column(const float* __restrict laser_cos, const float* __restrict laser_sin,
+// vectorise it. Also built for AVX-512, as risley_directions below.
+__attribute__((always_inline)) inline void spinning_column(const float* __restrict laser_cos, const float* __restrict laser_sin,
                      const std::uint16_t* __restrict laser_ring, float column_cos, float column_sin, float time, int run,
                      float* __restrict dx, float* __restrict dy, float* __restrict dz, float* __restrict time_s,
                      std::uint16_t* __restrict ring) {
@@ -69,6 +69,24 @@ void spinning_column(const float* __restrict laser_cos, const float* __restrict 
     ring[i] = laser_ring[i];
   }
 }
+void spinning_column_portable(const float* laser_cos, const float* laser_sin, const std::uint16_t* laser_ring,
+                              float column_cos, float column_sin, float time, int run, float* dx, float* dy, float* dz,
+                              float* time_s, std::uint16_t* ring) {
+  spinning_column(laser_cos, laser_sin, laser_ring, column_cos, column_sin, time, run, dx, dy, dz, time_s, ring);
+}
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx512f,avx512bw"))) void spinning_column_avx512(
+    const float* laser_cos, const float* laser_sin, const std::uint16_t* laser_ring, float column_cos,
+    float column_sin, float time, int run, float* dx, float* dy, float* dz, float* time_s, std::uint16_t* ring) {
+  spinning_column(laser_cos, laser_sin, laser_ring, column_cos, column_sin, time, run, dx, dy, dz, time_s, ring);
+}
+#else
+void spinning_column_avx512(const float* laser_cos, const float* laser_sin, const std::uint16_t* laser_ring,
+                            float column_cos, float column_sin, float time, int run, float* dx, float* dy, float* dz,
+                            float* time_s, std::uint16_t* ring) {
+  spinning_column(laser_cos, laser_sin, laser_ring, column_cos, column_sin, time, run, dx, dy, dz, time_s, ring);
+}
+#endif
 
 // Pass 2 of the Risley beams: unit directions from the deflections (u, v). Also built for
 // AVX-512 (16 lanes a step instead of SSE2's 4) and chosen at run time: the same operations in
@@ -92,12 +110,12 @@ __attribute__((target("avx512f"))) void risley_directions_avx512(const float* u,
                                                                  float* across1, float* across2) {
   risley_directions(u, v, m, axial, across1, across2);
 }
-bool risley_avx512_available() { return __builtin_cpu_supports("avx512f"); }
+bool avx512_generation_available() { return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw"); }
 #else
 void risley_directions_avx512(const float* u, const float* v, int m, float* axial, float* across1, float* across2) {
   risley_directions(u, v, m, axial, across1, across2);
 }
-bool risley_avx512_available() { return false; }
+bool avx512_generation_available() { return false; }
 #endif
 
 }  // namespace
@@ -203,7 +221,7 @@ Eigen::Vector3d risley_direction(const RisleyPattern& r, double d1, double d2, s
 }  // namespace
 
 BeamGenerator::BeamGenerator(const LidarModel& model, const AzimuthWindow& window, bool vectorised)
-    : model_(&model), avx512_(vectorised && risley_avx512_available()) {
+    : model_(&model), avx512_(vectorised && avx512_generation_available()) {
   model.validate();
   if (model.pattern == ScanPattern::kSpinning) {
     const auto& s = model.spinning;
@@ -272,7 +290,7 @@ void BeamGenerator::generate(std::size_t first, int count, float* dx, float* dy,
     for (int k = 0; k < count; ++column, laser = 0) {
       const int run = static_cast<int>(std::min<std::size_t>(lasers - laser, static_cast<std::size_t>(count - k)));
       const float cc = column_cos_[column], cs = column_sin_[column], t = column_time_[column];
-      spinning_column(laser_cos_.data() + laser, laser_sin_.data() + laser, laser_ring_.data() + laser, cc, cs, t, run,
+      (avx512_ ? spinning_column_avx512 : spinning_column_portable)(laser_cos_.data() + laser, laser_sin_.data() + laser, laser_ring_.data() + laser, cc, cs, t, run,
                       dx + k, dy + k, dz + k, time_s + k, ring + k);
       k += run;
     }

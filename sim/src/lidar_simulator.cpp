@@ -3,14 +3,22 @@
 #include <pcl/io/pcd_io.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <fstream>
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+#include <atomic>
 #include <limits>
+#include <memory>
 #include <stdexcept>
+#include <thread>
 
 #include "granary/sim/random.hpp"
 #include "packet_physics.hpp"
@@ -93,9 +101,90 @@ int combine_subrays(const ScanSetup& s, const float* range, const int* face, con
   return echoes;
 }
 
-// Traces beams [first, first + count) and writes their returns at `out`; returns the count.
+// A traced block's hits, kept for the single-echo path's physics (its PacketLanes).
+struct BlockHits {
+  alignas(64) float t[kBlockBeams];
+  alignas(64) float ng_x[kBlockBeams];
+  alignas(64) float ng_y[kBlockBeams];
+  alignas(64) float ng_z[kBlockBeams];
+  alignas(64) float dir_x[kBlockBeams];
+  alignas(64) float dir_y[kBlockBeams];
+  alignas(64) float dir_z[kBlockBeams];
+  alignas(64) unsigned geom[kBlockBeams];
+  alignas(64) unsigned prim[kBlockBeams];
+};
+
+// Keeps the hits of the packet at beam `at` of the block.
+__attribute__((always_inline)) inline void keep_hits(const RTCRayHit16& rh, BlockHits& hits, int at) {
+  std::memcpy(hits.t + at, rh.ray.tfar, sizeof(rh.ray.tfar));
+  std::memcpy(hits.ng_x + at, rh.hit.Ng_x, sizeof(rh.hit.Ng_x));
+  std::memcpy(hits.ng_y + at, rh.hit.Ng_y, sizeof(rh.hit.Ng_y));
+  std::memcpy(hits.ng_z + at, rh.hit.Ng_z, sizeof(rh.hit.Ng_z));
+  std::memcpy(hits.dir_x + at, rh.ray.dir_x, sizeof(rh.ray.dir_x));
+  std::memcpy(hits.dir_y + at, rh.ray.dir_y, sizeof(rh.ray.dir_y));
+  std::memcpy(hits.dir_z + at, rh.ray.dir_z, sizeof(rh.ray.dir_z));
+  std::memcpy(hits.geom + at, rh.hit.geomID, sizeof(rh.hit.geomID));
+  std::memcpy(hits.prim + at, rh.hit.primID, sizeof(rh.hit.primID));
+}
+
+// The common case's tracing (a sensor standing still, no jitter, one ray a beam): the block's
+// sensor-frame beams rotated into the world (R row-major, origin o), traced packet by packet,
+// their hits kept. The rotation is the general loop's, operation for operation. Also built for
+// AVX-512 (16 lanes a step instead of SSE2's 4) and chosen at run time; no contraction in this
+// library, so the same floats either way.
+__attribute__((always_inline)) inline void trace_still_block(const RayCaster& caster, const float* R, const float* o,
+                                                             float far, const float* __restrict dx,
+                                                             const float* __restrict dy, const float* __restrict dz,
+                                                             int beams, RTCRayHit16& rh, BlockHits& hits) {
+  // In locals: the packet's stores could otherwise alias them, which would keep the loop scalar.
+  const float r00 = R[0], r01 = R[1], r02 = R[2], r10 = R[3], r11 = R[4], r12 = R[5], r20 = R[6], r21 = R[7],
+              r22 = R[8];
+  const float ox = o[0], oy = o[1], oz = o[2];
+  for (int at = 0; at < beams; at += kPacket) {
+    alignas(64) int valid[kPacket];
+    alignas(64) float wx[kPacket], wy[kPacket], wz[kPacket];
+    for (int k = 0; k < kPacket; ++k) {
+      valid[k] = at + k < beams ? -1 : 0;
+      wx[k] = r00 * dx[at + k] + r01 * dy[at + k] + r02 * dz[at + k];
+      wy[k] = r10 * dx[at + k] + r11 * dy[at + k] + r12 * dz[at + k];
+      wz[k] = r20 * dx[at + k] + r21 * dy[at + k] + r22 * dz[at + k];
+    }
+    for (int k = 0; k < kPacket; ++k) {
+      rh.ray.org_x[k] = ox;
+      rh.ray.org_y[k] = oy;
+      rh.ray.org_z[k] = oz;
+      rh.ray.dir_x[k] = wx[k];
+      rh.ray.dir_y[k] = wy[k];
+      rh.ray.dir_z[k] = wz[k];
+      rh.ray.tfar[k] = far;
+      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    caster.intersect16(valid, rh);
+    keep_hits(rh, hits, at);
+  }
+}
+void trace_still_block_portable(const RayCaster& caster, const float* R, const float* o, float far, const float* dx,
+                                const float* dy, const float* dz, int beams, RTCRayHit16& rh, BlockHits& hits) {
+  trace_still_block(caster, R, o, far, dx, dy, dz, beams, rh, hits);
+}
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx512f"))) void trace_still_block_avx512(const RayCaster& caster, const float* R,
+                                                                 const float* o, float far, const float* dx,
+                                                                 const float* dy, const float* dz, int beams,
+                                                                 RTCRayHit16& rh, BlockHits& hits) {
+  trace_still_block(caster, R, o, far, dx, dy, dz, beams, rh, hits);
+}
+#else
+void trace_still_block_avx512(const RayCaster& caster, const float* R, const float* o, float far, const float* dx,
+                              const float* dy, const float* dz, int beams, RTCRayHit16& rh, BlockHits& hits) {
+  trace_still_block(caster, R, o, far, dx, dy, dz, beams, rh, hits);
+}
+#endif
+
+// Traces beams [first, first + count) and writes their returns where `placer` says; returns the
+// count.
 std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRequest& request,
-                        const ScanSetup& s, std::size_t first_beam, std::size_t beams, LidarPoint* out) {
+                        const ScanSetup& s, std::size_t first_beam, std::size_t beams, const BlockPlacer& placer) {
   const LidarPhysics& p = *s.physics;
   const Eigen::Matrix3f R = request.T_world_sensor.linear().cast<float>();
   const Eigen::Vector3f o = request.T_world_sensor.translation().cast<float>();
@@ -118,12 +207,28 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
   float e1[kPacket][3], e2[kPacket][3];
   float hit_range[kPacket][kMaxSubrays], hit_cos[kPacket][kMaxSubrays];
   int hit_face[kPacket][kMaxSubrays];
+  // The general path builds the block's points here, then copies them to their place.
+  thread_local std::vector<LidarPoint> staged;
+  if (!s.single_echo) staged.resize(beams * static_cast<std::size_t>(s.echoes_per_beam));
+  LidarPoint* const out = staged.data();
   LidarPoint* write = out;
   // The single-echo path keeps each packet's hits for the block and turns them into points after
   // the block is traced: the packets' physics are independent, so the core overlaps them.
-  alignas(64) float hit_t[kBlockBeams], hit_ng_x[kBlockBeams], hit_ng_y[kBlockBeams], hit_ng_z[kBlockBeams];
-  alignas(64) float hit_dir_x[kBlockBeams], hit_dir_y[kBlockBeams], hit_dir_z[kBlockBeams];
-  alignas(64) unsigned hit_geom[kBlockBeams], hit_prim[kBlockBeams];
+  BlockHits hits;
+  const auto single_echo_points = [&] {
+    const PacketLanes block{hits.t,     hits.ng_x, hits.ng_y, hits.ng_z, hits.dir_x, hits.dir_y, hits.dir_z, hits.geom,
+                            hits.prim,  block_dx,  block_dy,  block_dz,  block_tm,   block_ring, first_beam,
+                            static_cast<int>(beams)};
+    return s.packet_points(s, block, placer);
+  };
+  if (s.single_echo && !moving && !s.jitter) {
+    const float rows[9] = {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)};
+    const float origin[3] = {o.x(), o.y(), o.z()};
+    const auto trace = request.simd == Simd::kAuto && avx512_path_available() ? trace_still_block_avx512
+                                                                               : trace_still_block_portable;
+    trace(caster, rows, origin, s.far, block_dx, block_dy, block_dz, static_cast<int>(beams), rh, hits);
+    return single_echo_points();
+  }
 
   for (std::size_t first = first_beam; first < first_beam + beams; first += kPacket) {
     const int n = static_cast<int>(std::min<std::size_t>(kPacket, first_beam + beams - first));
@@ -195,15 +300,7 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
       }
       caster.intersect16(valid, rh);
       if (s.single_echo) {  // one ray, one echo per beam: keep the hit
-        std::memcpy(hit_t + at, rh.ray.tfar, sizeof(rh.ray.tfar));
-        std::memcpy(hit_ng_x + at, rh.hit.Ng_x, sizeof(rh.hit.Ng_x));
-        std::memcpy(hit_ng_y + at, rh.hit.Ng_y, sizeof(rh.hit.Ng_y));
-        std::memcpy(hit_ng_z + at, rh.hit.Ng_z, sizeof(rh.hit.Ng_z));
-        std::memcpy(hit_dir_x + at, rh.ray.dir_x, sizeof(rh.ray.dir_x));
-        std::memcpy(hit_dir_y + at, rh.ray.dir_y, sizeof(rh.ray.dir_y));
-        std::memcpy(hit_dir_z + at, rh.ray.dir_z, sizeof(rh.ray.dir_z));
-        std::memcpy(hit_geom + at, rh.hit.geomID, sizeof(rh.hit.geomID));
-        std::memcpy(hit_prim + at, rh.hit.primID, sizeof(rh.hit.primID));
+        keep_hits(rh, hits, static_cast<int>(at));
         continue;
       }
       for (int k = 0; k < n; ++k) {
@@ -275,20 +372,53 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
         pt.x = range * dx[k];
         pt.y = range * dy[k];
         pt.z = range * dz[k];
-        pt.data[3] = 1.0f;
         pt.ring = ring[k];
         pt.time = tm[k];
         ++write;
       }
     }
   }
-  if (s.single_echo) {
-    const PacketLanes block{hit_t,     hit_ng_x,  hit_ng_y, hit_ng_z, hit_dir_x, hit_dir_y, hit_dir_z,  hit_geom,
-                            hit_prim,  block_dx,  block_dy, block_dz, block_tm,  block_ring, first_beam, static_cast<int>(beams)};
-    write = reinterpret_cast<LidarPoint*>(s.packet_points(s, block, reinterpret_cast<unsigned char*>(write)));
-  }
-  return static_cast<std::size_t>(write - out);
+  if (s.single_echo) return single_echo_points();
+  const auto count = static_cast<std::size_t>(write - out);
+  std::memcpy(static_cast<void*>(placer(count)), out, count * sizeof(LidarPoint));
+  return count;
 }
+
+// Each block's place in the scan: right after the block before it. A block learns its place
+// from the end its predecessor publishes once that one knows its own count (before it writes a
+// point), so blocks on different threads write straight into the scan, in order, with no copy.
+class BlockChain {
+ public:
+  explicit BlockChain(std::size_t blocks) : ends_(new std::atomic<std::size_t>[blocks]) {
+    for (std::size_t b = 0; b < blocks; ++b) ends_[b].store(kUnknown, std::memory_order_relaxed);
+  }
+  // Block b's first point, once b - 1 has published its end; then publishes b's.
+  std::size_t place(std::size_t b, std::size_t count) {
+    const std::size_t start = b == 0 ? 0 : wait_for_end(b - 1);
+    ends_[b].store(start + count, std::memory_order_release);
+    return start;
+  }
+  std::size_t end(std::size_t b) const { return ends_[b].load(std::memory_order_acquire); }
+
+ private:
+  static constexpr std::size_t kUnknown = std::numeric_limits<std::size_t>::max();
+  std::size_t wait_for_end(std::size_t b) const {
+    // The predecessor was taken earlier and is being worked on: a short spin, then yield (it
+    // may be a thread the OS has set aside).
+    for (int spin = 0;; ++spin) {
+      const std::size_t e = ends_[b].load(std::memory_order_acquire);
+      if (e != kUnknown) return e;
+      if (spin < 64) {
+#if defined(__x86_64__) || defined(__i386__)
+        _mm_pause();
+#endif
+      } else {
+        std::this_thread::yield();
+      }
+    }
+  }
+  std::unique_ptr<std::atomic<std::size_t>[]> ends_;
+};
 
 }  // namespace
 
@@ -337,38 +467,29 @@ void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/,
   const std::size_t blocks = (beams + kBlockBeams - 1) / kBlockBeams;
   // Growing from the previous frame's size initialises only the new tail.
   scan.points.resize(beams * s.echoes_per_beam);
-  // A block that starts once every block before it is in place writes straight after them (on
-  // one thread, every block); any other writes into its own slots, and the gaps its lost beams
-  // leave are closed in block order as soon as the blocks before it are done, while its points
-  // are still in cache.
-  std::vector<std::size_t> counts(blocks, 0);
-  std::vector<char> done(blocks, 0), in_place(blocks, 0);
-  std::size_t frontier = 0;  // the first block not yet in place
-  std::size_t size = 0;      // points in place
-  std::mutex frontier_mutex;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t b = r.begin(); b != r.end(); ++b) {
+  // Blocks are taken in scan order, one at a time, by as many workers as the arena has: a block
+  // waits only on its predecessor, which was taken before it and is running (no nesting inside a
+  // block), so the chain always moves.
+  BlockChain chain(blocks);
+  std::atomic<std::size_t> next_block{0};
+  const int workers = std::max(1, tbb::this_task_arena::max_concurrency());
+  tbb::parallel_for(tbb::blocked_range<int>(0, workers, 1), [&](const tbb::blocked_range<int>&) {
+    for (std::size_t b = next_block.fetch_add(1); b < blocks; b = next_block.fetch_add(1)) {
+      struct Context {
+        BlockChain* chain;
+        std::size_t block;
+        LidarPoint* points;
+      } context{&chain, b, scan.points.data()};
+      const BlockPlacer placer{[](void* c, std::size_t count) {
+                                 auto* x = static_cast<Context*>(c);
+                                 return reinterpret_cast<unsigned char*>(x->points + x->chain->place(x->block, count));
+                               },
+                               &context};
       const std::size_t first = b * kBlockBeams;
-      const std::size_t n = std::min(kBlockBeams, beams - first);
-      LidarPoint* out = scan.points.data() + first * s.echoes_per_beam;
-      {
-        const std::lock_guard<std::mutex> lock(frontier_mutex);
-        // `size` only moves once this block is done; what it writes past its points lies below
-        // the next block's slots.
-        if (frontier == b) in_place[b] = 1, out = scan.points.data() + size;
-      }
-      counts[b] = trace_block(caster, gen, request, s, first, n, out);
-      const std::lock_guard<std::mutex> lock(frontier_mutex);
-      done[b] = 1;
-      for (; frontier < blocks && done[frontier]; ++frontier) {
-        const std::size_t from = frontier * kBlockBeams * s.echoes_per_beam;
-        if (!in_place[frontier] && from != size) {
-          std::memmove(static_cast<void*>(&scan.points[size]), &scan.points[from], counts[frontier] * sizeof(LidarPoint));
-        }
-        size += counts[frontier];
-      }
+      trace_block(caster, gen, request, s, first, std::min(kBlockBeams, beams - first), placer);
     }
-  });
+  }, tbb::simple_partitioner());
+  const std::size_t size = blocks == 0 ? 0 : chain.end(blocks - 1);
   scan.points.resize(size);
   scan.width = static_cast<std::uint32_t>(size);
   scan.height = 1;

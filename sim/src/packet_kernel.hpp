@@ -24,7 +24,18 @@ enum Slot : std::uint64_t { kNoise = 0, kDropout = 3, kJitter1 = 6, kJitter2 = 7
 
 struct ScanSetup;
 struct PacketLanes;
-using PacketPoints = unsigned char* (*)(const ScanSetup& s, const PacketLanes& lanes, unsigned char* write);
+
+// Where a block's points go in the scan. Called once a block, with its point count, before any
+// point is written; returns where to write them (room for exactly `count` LidarPoints). Blocks
+// on other threads may be writing just before and after that room.
+struct BlockPlacer {
+  unsigned char* (*place)(void* context, std::size_t count);
+  void* context;
+  unsigned char* operator()(std::size_t count) const { return place(context, count); }
+};
+
+// A traced block's points: written where `placer` says; returns their count.
+using PacketPoints = std::size_t (*)(const ScanSetup& s, const PacketLanes& lanes, const BlockPlacer& placer);
 
 // Everything constant over one scan, precomputed for the beam loop.
 struct ScanSetup {
@@ -99,15 +110,16 @@ struct PacketLanes {
 // Embree's RTC_INVALID_GEOMETRY_ID (packet_physics.cpp asserts it): a lane that hit nothing.
 constexpr unsigned kNoHit = 0xffffffffu;
 
-// A LidarPoint as the AVX-512 path writes it: x y z 1 | intensity ring time label | plane_id.
-constexpr std::size_t kPointBytes = 48;
+// A LidarPoint as the AVX-512 path writes it: x y z intensity | ring time label plane_id, the
+// 16-bit ring and label zero-extended to 32 bits.
+constexpr std::size_t kPointBytes = 32;
 
 // The common case (one ray and at most one echo per beam) straight from a traced block to
-// points: writes the returning beams' points at `write` (LidarPoints), in beam order; returns the
-// end. The portable path, and the same on AVX-512 (AVX512F/DQ/BW/VL), to be called only where
-// avx512_path_available().
-unsigned char* single_echo_points(const ScanSetup& s, const PacketLanes& lanes, unsigned char* write);
-unsigned char* single_echo_points_avx512(const ScanSetup& s, const PacketLanes& lanes, unsigned char* write);
+// points: counts the returning beams, asks `placer` where their points go, writes them there in
+// beam order and nowhere else; returns the count. The portable path, and the same on AVX-512
+// (AVX512F/DQ/BW/VL), to be called only where avx512_path_available().
+std::size_t single_echo_points(const ScanSetup& s, const PacketLanes& lanes, const BlockPlacer& placer);
+std::size_t single_echo_points_avx512(const ScanSetup& s, const PacketLanes& lanes, const BlockPlacer& placer);
 // Built with the AVX-512 path and running on a CPU (and OS) that has it.
 bool avx512_path_available();
 

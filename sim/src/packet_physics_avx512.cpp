@@ -196,11 +196,11 @@ inline void draw(const ScanSetup& s, const PacketLanes& in, int at, const float*
   _mm512_store_ps(range_out, r);
 }
 
-// Stage 3: the returning lanes, in order, become points x y z 1 | intensity ring time label |
-// plane_id 0 0 0 (48 bytes; 16 points in twelve 64-byte stores). The lanes are first taken in
-// the order 0 4 8 12 1 5 9 13 ..., so that the 4 x 4 transposes inside each 128-bit lane leave
-// points 4r .. 4r+3 in order in vector r; three qword permutes then interleave each group's
-// heads, truths and plane ids into memory order.
+// Stage 3: the returning lanes, in order, become points x y z intensity | ring time label
+// plane_id (32 bytes; 16 points in eight 64-byte stores). The lanes are first taken in the order
+// 0 4 8 12 1 5 9 13 ..., so that the 4 x 4 transposes inside each 128-bit lane leave points
+// 4r .. 4r+3 in order in vector r; one qword permute then interleaves two points' heads and
+// truths into memory order.
 inline unsigned char* points(const ScanSetup& s, const PacketLanes& in, int at, const PacketState& st,
                              const float* range_in, const float* signal_in, const int* label_in, unsigned char* write) {
   const int count = __builtin_popcount(st.advance);
@@ -213,41 +213,35 @@ inline unsigned char* points(const ScanSetup& s, const PacketLanes& in, int at, 
   const __mmask16 filled = _mm512_cmplt_epi32_mask(lane_order, _mm512_set1_epi32(count));
   const auto take = [order](__m512 v) { return _mm512_permutexvar_ps(order, v); };
   const __m512 range = take(_mm512_load_ps(range_in));
-  const __m512 zero = _mm512_setzero_ps();
-  __m512 head[4], truth[4], plane[4];
+  __m512 head[4], truth[4];
   transpose4(_mm512_mul_ps(range, take(_mm512_loadu_ps(in.dx + at))), _mm512_mul_ps(range, take(_mm512_loadu_ps(in.dy + at))),
-             _mm512_mul_ps(range, take(_mm512_loadu_ps(in.dz + at))), _mm512_set1_ps(1.0f), head);
+             _mm512_mul_ps(range, take(_mm512_loadu_ps(in.dz + at))),
+             take(_mm512_mul_ps(_mm512_set1_ps(100.0f), _mm512_load_ps(signal_in))), head);
   const __m512i rings = _mm512_cvtepu16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(in.ring + at)));
-  transpose4(take(_mm512_mul_ps(_mm512_set1_ps(100.0f), _mm512_load_ps(signal_in))), take(_mm512_castsi512_ps(rings)),
-             take(_mm512_loadu_ps(in.time + at)), take(_mm512_load_ps(reinterpret_cast<const float*>(label_in))), truth);
   const __m512i kept_face = _mm512_permutexvar_epi32(order, _mm512_loadu_si512(in.prim_id + at));
   const int* iw = reinterpret_cast<const int*>(s.faces);
   // Positions past the kept points hold lane 0's face, a hit or not: gather only the kept.
   const __m512i plane_id = _mm512_mask_i32gather_epi32(
       _mm512_setzero_si512(), filled,
       _mm512_mullo_epi32(kept_face, _mm512_set1_epi32(kFaceWords)), iw + kPlaneWord, 4);
-  transpose4(_mm512_castsi512_ps(plane_id), zero, zero, zero, plane);
+  transpose4(take(_mm512_castsi512_ps(rings)), take(_mm512_loadu_ps(in.time + at)),
+             take(_mm512_load_ps(reinterpret_cast<const float*>(label_in))), _mm512_castsi512_ps(plane_id), truth);
 
   const int words = count * static_cast<int>(kPointBytes / 4);
   auto* out = reinterpret_cast<float*>(write);
-  for (int g = 0; g < 4 && 16 * 3 * g < words; ++g) {
-    const __m512i h = _mm512_castps_si512(head[g]), t = _mm512_castps_si512(truth[g]), q = _mm512_castps_si512(plane[g]);
-    // [h0 t0 p0 h1] [t1 p1 h2 t2] [p2 h3 t3 p3], in 128-bit chunks of the group's four points.
-    const __m512i chunk[3] = {
-        _mm512_mask_permutexvar_epi64(_mm512_permutex2var_epi64(h, _mm512_set_epi64(3, 2, 0, 0, 9, 8, 1, 0), t), 0x30,
-                                      _mm512_set_epi64(0, 0, 1, 0, 0, 0, 0, 0), q),
-        _mm512_mask_permutexvar_epi64(_mm512_permutex2var_epi64(h, _mm512_set_epi64(13, 12, 5, 4, 0, 0, 11, 10), t), 0x0C,
-                                      _mm512_set_epi64(0, 0, 0, 0, 3, 2, 0, 0), q),
-        _mm512_mask_permutexvar_epi64(_mm512_permutex2var_epi64(h, _mm512_set_epi64(0, 0, 15, 14, 7, 6, 0, 0), t), 0xC3,
-                                      _mm512_set_epi64(7, 6, 0, 0, 0, 0, 5, 4), q)};
-    for (int c = 0; c < 3; ++c) {
-      const int first_word = 16 * (3 * g + c);
+  for (int g = 0; g < 4 && 32 * g < words; ++g) {
+    const __m512i h = _mm512_castps_si512(head[g]), t = _mm512_castps_si512(truth[g]);
+    // [h0 t0 h1 t1] [h2 t2 h3 t3], in 128-bit chunks of the group's four points.
+    const __m512i half[2] = {_mm512_permutex2var_epi64(h, _mm512_set_epi64(11, 10, 3, 2, 9, 8, 1, 0), t),
+                             _mm512_permutex2var_epi64(h, _mm512_set_epi64(15, 14, 7, 6, 13, 12, 5, 4), t)};
+    for (int c = 0; c < 2; ++c) {
+      const int first_word = 16 * (2 * g + c);
       const int left = words - first_word;
       if (left <= 0) break;
       if (left >= 16) {
-        _mm512_storeu_si512(out + first_word, chunk[c]);
+        _mm512_storeu_si512(out + first_word, half[c]);
       } else {
-        _mm512_mask_storeu_epi32(out + first_word, static_cast<__mmask16>((1u << left) - 1), chunk[c]);
+        _mm512_mask_storeu_epi32(out + first_word, static_cast<__mmask16>((1u << left) - 1), half[c]);
       }
     }
   }
@@ -258,7 +252,7 @@ inline unsigned char* points(const ScanSetup& s, const PacketLanes& in, int at, 
 
 // Stage by stage over the block's packets: each stage's packets are independent of one another,
 // so the core overlaps their gathers and long chains instead of waiting on each in turn.
-unsigned char* single_echo_points_avx512(const ScanSetup& s, const PacketLanes& block, unsigned char* write) {
+std::size_t single_echo_points_avx512(const ScanSetup& s, const PacketLanes& block, const BlockPlacer& placer) {
   alignas(64) float signal[kMaxBlockBeams], r_max_sq[kMaxBlockBeams], range[kMaxBlockBeams];
   alignas(64) int label[kMaxBlockBeams];
   PacketState state[kMaxBlockBeams / kPacket];
@@ -271,11 +265,14 @@ unsigned char* single_echo_points_avx512(const ScanSetup& s, const PacketLanes& 
     const int at = k * kPacket;
     if (state[k].keep) draw(s, block, at, r_max_sq + at, state[k], range + at);
   }
+  std::size_t count = 0;
+  for (int k = 0; k < packets; ++k) count += static_cast<std::size_t>(__builtin_popcount(state[k].advance));
+  unsigned char* write = placer(count);
   for (int k = 0; k < packets; ++k) {
     const int at = k * kPacket;
-    if (state[k].keep) write = points(s, block, at, state[k], range + at, signal + at, label + at, write);
+    if (state[k].advance) write = points(s, block, at, state[k], range + at, signal + at, label + at, write);
   }
-  return write;
+  return count;
 }
 
 }  // namespace granary::sim::detail

@@ -186,7 +186,7 @@ TEST(LidarPhysicsTest, DustReturnsFollowTheRatePerMetre) {
 void expect_identical(const Scan& a, const Scan& b) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(std::memcmp(a[i].data, b[i].data, sizeof(float) * 3), 0) << i;
+    ASSERT_EQ(std::memcmp(&a[i].x, &b[i].x, sizeof(float) * 3), 0) << i;
     ASSERT_EQ(a[i].intensity, b[i].intensity) << i;
     ASSERT_EQ(a[i].ring, b[i].ring) << i;
     ASSERT_EQ(a[i].time, b[i].time) << i;

@@ -146,8 +146,8 @@ TEST_F(LidarSimulatorTest, TheAvx512AndPortablePathsGiveTheSameCloud) {
       ASSERT_EQ(vector.size(), scalar.size()) << model << ", " << v.name;
       ASSERT_GT(vector.size(), 1000u) << model << ", " << v.name;
       for (std::size_t i = 0; i < vector.size(); ++i) {
-        // x y z 1 intensity ring time label plane_id: the 36 bytes before the padding.
-        ASSERT_EQ(std::memcmp(&vector[i], &scalar[i], offsetof(LidarPoint, plane_id) + sizeof(std::int32_t)), 0)
+        // The whole 32-byte point, padding included: both paths write it as zero.
+        ASSERT_EQ(std::memcmp(&vector[i], &scalar[i], sizeof(LidarPoint)), 0)
             << model << ", " << v.name << ": point " << i << " at " << vector[i].getVector3fMap().transpose()
             << " vs " << scalar[i].getVector3fMap().transpose();
       }
