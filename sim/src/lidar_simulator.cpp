@@ -6,19 +6,15 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <fstream>
-#if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
-#endif
-
-#include <atomic>
 #include <limits>
 #include <memory>
 #include <stdexcept>
-#include <thread>
+#include <vector>
 
 #include "granary/sim/random.hpp"
 #include "packet_physics.hpp"
@@ -384,40 +380,71 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
   return count;
 }
 
-// Each block's place in the scan: right after the block before it. A block learns its place
-// from the end its predecessor publishes once that one knows its own count (before it writes a
-// point), so blocks on different threads write straight into the scan, in order, with no copy.
+// Each block's place in the scan: right after the block before it. A block that knows where its
+// predecessor ends when it has counted its own points (on one thread, always) publishes its own
+// end at once and writes its points in place. One that does not writes them into its own slot
+// (block b's slot starts at b * slot points, past every earlier block's place) and waits there
+// to be moved into place by whichever thread first finds its predecessor's end published, itself
+// included. No thread ever waits for another, and every point is written at most twice.
 class BlockChain {
  public:
-  explicit BlockChain(std::size_t blocks) : ends_(new std::atomic<std::size_t>[blocks]) {
-    for (std::size_t b = 0; b < blocks; ++b) ends_[b].store(kUnknown, std::memory_order_relaxed);
+  BlockChain(std::size_t blocks, LidarPoint* points, std::size_t slot)
+      : blocks_(blocks),
+        slot_(slot),
+        points_(points),
+        ends_(new std::atomic<std::size_t>[blocks]),
+        state_(new std::atomic<int>[blocks]),
+        counts_(blocks, 0),
+        in_place_(blocks, 0) {
+    for (std::size_t b = 0; b < blocks; ++b) {
+      ends_[b].store(kUnknown, std::memory_order_relaxed);
+      state_[b].store(kRunning, std::memory_order_relaxed);
+    }
   }
-  // Block b's first point, once b - 1 has published its end; then publishes b's.
-  std::size_t place(std::size_t b, std::size_t count) {
-    const std::size_t start = b == 0 ? 0 : wait_for_end(b - 1);
-    ends_[b].store(start + count, std::memory_order_release);
-    return start;
+  // Where block b writes its `count` points.
+  LidarPoint* place(std::size_t b, std::size_t count) {
+    counts_[b] = count;
+    const std::size_t start = b == 0 ? 0 : ends_[b - 1].load(std::memory_order_seq_cst);
+    if (start == kUnknown) return points_ + b * slot_;
+    in_place_[b] = 1;
+    ends_[b].store(start + count, std::memory_order_seq_cst);
+    return points_ + start;
   }
-  std::size_t end(std::size_t b) const { return ends_[b].load(std::memory_order_acquire); }
+  // Block b's points are written where place() said.
+  void written(std::size_t b) {
+    if (in_place_[b]) {
+      settle_from(b + 1);
+      return;
+    }
+    state_[b].store(kWaiting, std::memory_order_seq_cst);
+    // Its predecessor may have published its end since place(), and found b still running.
+    if (ends_[b - 1].load(std::memory_order_seq_cst) != kUnknown) settle_from(b);
+  }
+  // The points in place, once every block is written.
+  std::size_t size() const { return blocks_ == 0 ? 0 : ends_[blocks_ - 1].load(std::memory_order_acquire); }
 
  private:
   static constexpr std::size_t kUnknown = std::numeric_limits<std::size_t>::max();
-  std::size_t wait_for_end(std::size_t b) const {
-    // The predecessor was taken earlier and is being worked on: a short spin, then yield (it
-    // may be a thread the OS has set aside).
-    for (int spin = 0;; ++spin) {
-      const std::size_t e = ends_[b].load(std::memory_order_acquire);
-      if (e != kUnknown) return e;
-      if (spin < 64) {
-#if defined(__x86_64__) || defined(__i386__)
-        _mm_pause();
-#endif
-      } else {
-        std::this_thread::yield();
+  enum State : int { kRunning, kWaiting, kClaimed };
+  // Block b - 1's end is published: moves b into place if it is waiting in its slot, then its
+  // successors while they are too. A block still running places itself.
+  void settle_from(std::size_t b) {
+    for (; b < blocks_; ++b) {
+      int expected = kWaiting;
+      if (!state_[b].compare_exchange_strong(expected, kClaimed, std::memory_order_seq_cst)) return;
+      const std::size_t start = ends_[b - 1].load(std::memory_order_acquire);
+      if (start != b * slot_) {
+        std::memmove(static_cast<void*>(points_ + start), points_ + b * slot_, counts_[b] * sizeof(LidarPoint));
       }
+      ends_[b].store(start + counts_[b], std::memory_order_seq_cst);
     }
   }
+  std::size_t blocks_, slot_;
+  LidarPoint* points_;
   std::unique_ptr<std::atomic<std::size_t>[]> ends_;
+  std::unique_ptr<std::atomic<int>[]> state_;
+  std::vector<std::size_t> counts_;  // each written by its block's thread before it waits
+  std::vector<char> in_place_;       // each read and written by its block's thread only
 };
 
 }  // namespace
@@ -467,10 +494,8 @@ void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/,
   const std::size_t blocks = (beams + kBlockBeams - 1) / kBlockBeams;
   // Growing from the previous frame's size initialises only the new tail.
   scan.points.resize(beams * s.echoes_per_beam);
-  // Blocks are taken in scan order, one at a time, by as many workers as the arena has: a block
-  // waits only on its predecessor, which was taken before it and is running (no nesting inside a
-  // block), so the chain always moves.
-  BlockChain chain(blocks);
+  // Blocks are taken in scan order, one at a time, by as many workers as the arena has.
+  BlockChain chain(blocks, scan.points.data(), kBlockBeams * s.echoes_per_beam);
   std::atomic<std::size_t> next_block{0};
   const int workers = std::max(1, tbb::this_task_arena::max_concurrency());
   tbb::parallel_for(tbb::blocked_range<int>(0, workers, 1), [&](const tbb::blocked_range<int>&) {
@@ -478,18 +503,18 @@ void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/,
       struct Context {
         BlockChain* chain;
         std::size_t block;
-        LidarPoint* points;
-      } context{&chain, b, scan.points.data()};
+      } context{&chain, b};
       const BlockPlacer placer{[](void* c, std::size_t count) {
                                  auto* x = static_cast<Context*>(c);
-                                 return reinterpret_cast<unsigned char*>(x->points + x->chain->place(x->block, count));
+                                 return reinterpret_cast<unsigned char*>(x->chain->place(x->block, count));
                                },
                                &context};
       const std::size_t first = b * kBlockBeams;
       trace_block(caster, gen, request, s, first, std::min(kBlockBeams, beams - first), placer);
+      chain.written(b);
     }
   }, tbb::simple_partitioner());
-  const std::size_t size = blocks == 0 ? 0 : chain.end(blocks - 1);
+  const std::size_t size = chain.size();
   scan.points.resize(size);
   scan.width = static_cast<std::uint32_t>(size);
   scan.height = 1;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <cstddef>
@@ -107,6 +108,37 @@ TEST_F(LidarSimulatorTest, SameSeedSameScanWhateverTheThreadCount) {
   other.noise_seed = 8;
   const Scan three = simulate_scan(caster, scene, other);
   EXPECT_NE(three[0].getVector3fMap(), one[0].getVector3fMap());
+}
+
+// Eight threads on this 2-core machine finish blocks far out of order, so many wait in their
+// own slots to be moved into place: the scan must still be the one-thread scan, point for point
+// (the fast single-echo path and the general echo path, whose blocks hold two echoes a beam).
+TEST_F(LidarSimulatorTest, BlocksFinishedOutOfOrderStillMakeTheOneThreadScan) {
+  for (const bool general : {false, true}) {
+    ScanRequest request = vlp16_at_centre(0.02);
+    request.model = *lidar_model_by_name("os1_128");  // 512 blocks of 512 beams
+    if (general) {
+      request.model.physics.dust_rate_per_m = 0.01;
+      request.model.physics.max_returns = 2;
+    }
+    Scan one;
+    {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+      one = simulate_scan(caster, scene, request);
+    }
+    ASSERT_GT(one.size(), 200000u);
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 8);
+    tbb::task_arena arena(8);
+    for (int round = 0; round < 3; ++round) {
+      Scan many;
+      arena.execute([&] { many = simulate_scan(caster, scene, request); });
+      ASSERT_EQ(many.size(), one.size()) << "general " << general << ", round " << round;
+      for (std::size_t i = 0; i < one.size(); ++i) {
+        ASSERT_EQ(std::memcmp(&many[i], &one[i], sizeof(LidarPoint)), 0)
+            << "general " << general << ", round " << round << ", point " << i;
+      }
+    }
+  }
 }
 
 // The AVX-512 paths (the packet physics, the Risley directions) against the portable ones: every
