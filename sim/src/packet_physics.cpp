@@ -84,15 +84,16 @@ void write_points(const ScanSetup& s, const PacketLanes& block, const BlockRetur
     _MM_TRANSPOSE4_PS(x, y, z, intensity);
     const __m128i zero = _mm_setzero_si128();
     const int lanes = std::min(4, block.n - q);
-    int labels[4] = {}, planes[4] = {};
-    for (int j = 0; j < lanes; ++j) {
-      labels[j] = s.faces[in.face[q + j]].label;
-      planes[j] = s.faces[in.face[q + j]].plane_id;
-    }
+    // Lanes past n take face 0. Built in registers: four scalar stores read back as one vector
+    // would stall on store forwarding.
+    const FaceRecord& f0 = s.faces[in.face[q]];
+    const FaceRecord& f1 = s.faces[lanes > 1 ? in.face[q + 1] : 0];
+    const FaceRecord& f2 = s.faces[lanes > 2 ? in.face[q + 2] : 0];
+    const FaceRecord& f3 = s.faces[lanes > 3 ? in.face[q + 3] : 0];
     __m128 rings = _mm_castsi128_ps(_mm_unpacklo_epi16(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(ring + q)), zero));
     __m128 times = _mm_loadu_ps(tm + q);
-    __m128 label_words = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(labels)));
-    __m128 plane_words = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(planes)));
+    __m128 label_words = _mm_castsi128_ps(_mm_set_epi32(f3.label, f2.label, f1.label, f0.label));
+    __m128 plane_words = _mm_castsi128_ps(_mm_set_epi32(f3.plane_id, f2.plane_id, f1.plane_id, f0.plane_id));
     _MM_TRANSPOSE4_PS(rings, times, label_words, plane_words);
     const __m128 head[4] = {x, y, z, intensity};
     const __m128 truth[4] = {rings, times, label_words, plane_words};
