@@ -5,6 +5,10 @@
 #include <numeric>
 #include <stdexcept>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 #include "granary/sim/pose.hpp"
 
 namespace granary::sim {
@@ -88,6 +92,80 @@ void spinning_column_avx512(const float* laser_cos, const float* laser_sin, cons
 }
 #endif
 
+// Pass 1 of the Risley beams: the rotating deflections (u, v), each the emitter's offset plus
+// both prisms' (p, q), summed in that order; the prisms turn by one step a shot (a recurrence).
+struct RisleyPass1 {
+  const double* ex;  // emitter offsets
+  const double* ey;
+  std::size_t emitters;
+  double dev1, dev2;            // the prisms' deviations
+  double cw1, sw1, cw2, sw2;    // one shot's rotation of each
+  double shot_dt_s;
+};
+struct PrismState {
+  double c1, s1, c2, s2;  // cos and sin of each prism's angle at `shot`
+  std::size_t shot, emitter;
+};
+__attribute__((always_inline)) inline void next_shot(const RisleyPass1& k, PrismState& st) {
+  st.emitter = 0;
+  ++st.shot;
+  const double n1 = st.c1 * k.cw1 - st.s1 * k.sw1;
+  st.s1 = st.s1 * k.cw1 + st.c1 * k.sw1;
+  st.c1 = n1;
+  const double n2 = st.c2 * k.cw2 - st.s2 * k.sw2;
+  st.s2 = st.s2 * k.cw2 + st.c2 * k.sw2;
+  st.c2 = n2;
+}
+void risley_pass1_portable(const RisleyPass1& k, PrismState& state, int m, float* u, float* v, float* time_s,
+                           std::uint16_t* ring) {
+  PrismState st = state;  // in registers through the loop
+  double p1 = k.dev1 * st.c1, p2 = k.dev2 * st.c2, q1 = k.dev1 * st.s1, q2 = k.dev2 * st.s2;
+  float t = static_cast<float>(static_cast<double>(st.shot) * k.shot_dt_s);
+  for (int j = 0; j < m; ++j) {
+    u[j] = static_cast<float>(k.ex[st.emitter] + p1 + p2);
+    v[j] = static_cast<float>(k.ey[st.emitter] + q1 + q2);
+    time_s[j] = t;
+    ring[j] = static_cast<std::uint16_t>(st.emitter);
+    if (++st.emitter == k.emitters) {
+      next_shot(k, st);
+      p1 = k.dev1 * st.c1, p2 = k.dev2 * st.c2, q1 = k.dev1 * st.s1, q2 = k.dev2 * st.s2;
+      t = static_cast<float>(static_cast<double>(st.shot) * k.shot_dt_s);
+    }
+  }
+  state = st;
+}
+// The same on AVX-512 for up to 8 emitters: a shot's emitters as the lanes of one vector (the
+// same additions and roundings lane by lane, so the same floats).
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx512f,avx512bw,avx512vl"))) void risley_pass1_avx512(const RisleyPass1& k, PrismState& state,
+                                                                              int m, float* u, float* v,
+                                                                              float* time_s, std::uint16_t* ring) {
+  PrismState st = state;
+  const __m128i lane = _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7);
+  for (int j = 0; j < m;) {
+    const int run = static_cast<int>(std::min<std::size_t>(k.emitters - st.emitter, static_cast<std::size_t>(m - j)));
+    const auto mask = static_cast<__mmask8>((1u << run) - 1);
+    const double p1 = k.dev1 * st.c1, p2 = k.dev2 * st.c2, q1 = k.dev1 * st.s1, q2 = k.dev2 * st.s2;
+    const float t = static_cast<float>(static_cast<double>(st.shot) * k.shot_dt_s);
+    const __m512d x = _mm512_maskz_loadu_pd(mask, k.ex + st.emitter);
+    const __m512d y = _mm512_maskz_loadu_pd(mask, k.ey + st.emitter);
+    _mm256_mask_storeu_ps(u + j, mask, _mm512_maskz_cvtpd_ps(mask, _mm512_add_pd(_mm512_add_pd(x, _mm512_set1_pd(p1)), _mm512_set1_pd(p2))));
+    _mm256_mask_storeu_ps(v + j, mask, _mm512_maskz_cvtpd_ps(mask, _mm512_add_pd(_mm512_add_pd(y, _mm512_set1_pd(q1)), _mm512_set1_pd(q2))));
+    _mm256_mask_storeu_ps(time_s + j, mask, _mm256_set1_ps(t));
+    _mm_mask_storeu_epi16(ring + j, mask, _mm_add_epi16(lane, _mm_set1_epi16(static_cast<short>(st.emitter))));
+    j += run;
+    st.emitter += static_cast<std::size_t>(run);
+    if (st.emitter == k.emitters) next_shot(k, st);
+  }
+  state = st;
+}
+#else
+void risley_pass1_avx512(const RisleyPass1& k, PrismState& st, int m, float* u, float* v, float* time_s,
+                         std::uint16_t* ring) {
+  risley_pass1_portable(k, st, m, u, v, time_s, ring);
+}
+#endif
+
 // Pass 2 of the Risley beams: unit directions from the deflections (u, v). Also built for
 // AVX-512 (16 lanes a step instead of SSE2's 4) and chosen at run time: the same operations in
 // the same order, and no contraction in this library, so the same floats
@@ -110,7 +188,9 @@ __attribute__((target("avx512f"))) void risley_directions_avx512(const float* u,
                                                                  float* across1, float* across2) {
   risley_directions(u, v, m, axial, across1, across2);
 }
-bool avx512_generation_available() { return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw"); }
+bool avx512_generation_available() {
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
+}
 #else
 void risley_directions_avx512(const float* u, const float* v, int m, float* axial, float* across1, float* across2) {
   risley_directions(u, v, m, axial, across1, across2);
@@ -249,6 +329,7 @@ BeamGenerator::BeamGenerator(const LidarModel& model, const AzimuthWindow& windo
   if (model.pattern == ScanPattern::kRisley) {
     const auto& r = model.risley;
     emitters_ = r.emitter_offsets_rad.size();
+    for (const Eigen::Vector2d& e : r.emitter_offsets_rad) emitter_x_.push_back(e.x()), emitter_y_.push_back(e.y());
     shot_dt_s_ = emitters_ / r.point_rate_hz;
     dev1_ = r.prism1.deviation();
     dev2_ = r.prism2.deviation();
@@ -328,8 +409,10 @@ void BeamGenerator::generate(std::size_t first, int count, float* dx, float* dy,
   const double t0 = static_cast<double>(shot) * shot_dt_s_;
   const double a1 = 2 * kPi * r.prism1.rate_hz * t0 + r.prism1.phase_rad;
   const double a2 = 2 * kPi * r.prism2.rate_hz * t0 + r.prism2.phase_rad;
-  double c1 = std::cos(a1), s1 = std::sin(a1), c2 = std::cos(a2), s2 = std::sin(a2);
-  const double cw1 = step1_.x(), sw1 = step1_.y(), cw2 = step2_.x(), sw2 = step2_.y();
+  PrismState st{std::cos(a1), std::sin(a1), std::cos(a2), std::sin(a2), shot, emitter};
+  const RisleyPass1 pass1{emitter_x_.data(), emitter_y_.data(), emitters_, dev1_, dev2_, step1_.x(), step1_.y(),
+                          step2_.x(), step2_.y(), shot_dt_s_};
+  const bool wide_pass1 = avx512_ && emitters_ >= 2 && emitters_ <= 8;  // one emitter: a lane a shot, no gain
   // Pass 1: the rotating deflections, a recurrence shot by shot (its products once a shot);
   // pass 2: the directions, independent polynomials the compiler vectorises.
   constexpr int kChunk = static_cast<int>(kBlock);
@@ -339,27 +422,7 @@ void BeamGenerator::generate(std::size_t first, int count, float* dx, float* dy,
   float* across2 = z_up ? dy : dz;
   for (int chunk = 0; chunk < count; chunk += kChunk) {
     const int m = std::min(kChunk, count - chunk);
-    double p1 = dev1_ * c1, p2 = dev2_ * c2, q1 = dev1_ * s1, q2 = dev2_ * s2;
-    float t = static_cast<float>(static_cast<double>(shot) * shot_dt_s_);
-    for (int k = 0; k < m; ++k) {
-      const Eigen::Vector2d& e = r.emitter_offsets_rad[emitter];
-      u[k] = static_cast<float>(e.x() + p1 + p2);
-      v[k] = static_cast<float>(e.y() + q1 + q2);
-      time_s[chunk + k] = t;
-      ring[chunk + k] = static_cast<std::uint16_t>(emitter);
-      if (++emitter == emitters_) {
-        emitter = 0;
-        ++shot;
-        const double n1 = c1 * cw1 - s1 * sw1;
-        s1 = s1 * cw1 + c1 * sw1;
-        c1 = n1;
-        const double n2 = c2 * cw2 - s2 * sw2;
-        s2 = s2 * cw2 + c2 * sw2;
-        c2 = n2;
-        p1 = dev1_ * c1, p2 = dev2_ * c2, q1 = dev1_ * s1, q2 = dev2_ * s2;
-        t = static_cast<float>(static_cast<double>(shot) * shot_dt_s_);
-      }
-    }
+    (wide_pass1 ? risley_pass1_avx512 : risley_pass1_portable)(pass1, st, m, u, v, time_s + chunk, ring + chunk);
     (avx512_ ? risley_directions_avx512 : risley_directions_portable)(u, v, m, axial + chunk, across1 + chunk,
                                                                       across2 + chunk);
   }

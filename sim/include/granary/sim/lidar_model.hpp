@@ -108,6 +108,7 @@ class BeamGenerator {
   std::vector<std::uint16_t> laser_ring_;
   // risley
   std::size_t emitters_ = 1;
+  std::vector<double> emitter_x_, emitter_y_;  // the emitters' offsets (rad), for pass 1
   double shot_dt_s_ = 0.0;
   double dev1_ = 0.0, dev2_ = 0.0;
   Eigen::Vector2d step1_ = Eigen::Vector2d::UnitX(), step2_ = Eigen::Vector2d::UnitX();  // per shot
