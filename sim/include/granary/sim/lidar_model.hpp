@@ -87,8 +87,8 @@ struct AzimuthWindow {
 // ray-casting loop: per-column tables for spinning sensors, per-block prism rotations for Risley.
 class BeamGenerator {
  public:
-  // `vectorised`: the spinning columns and the Risley directions on AVX-512 where the CPU has it
-  // (the same floats as without; false is for the test that shows it).
+  // `vectorised`: the spinning columns and the Risley deflections and directions on AVX-512
+  // where the CPU has it (the same floats as without; false is for the test that shows it).
   explicit BeamGenerator(const LidarModel& model, const AzimuthWindow& window = {}, bool vectorised = true);
   // Beams are generated, and traced, in blocks of kBlock from multiples of kBlock: the unit of
   // parallel work, so that a beam never depends on the thread count.
