@@ -319,11 +319,9 @@ BeamGenerator::BeamGenerator(const LidarModel& model, const AzimuthWindow& windo
     for (int c = 0; c < s.columns; ++c) {
       const double azimuth = 2 * kPi * c / s.columns;
       if (!window.contains(azimuth)) continue;
-      column_cos_.push_back(static_cast<float>(std::cos(azimuth)));
-      column_sin_.push_back(static_cast<float>(std::sin(azimuth)));
-      column_time_.push_back(static_cast<float>(s.period_s * c / s.columns));
+      columns_.push_back(c);
     }
-    size_ = column_cos_.size() * lasers;
+    size_ = columns_.size() * lasers;
     return;
   }
   if (model.pattern == ScanPattern::kRisley) {
@@ -370,7 +368,12 @@ void BeamGenerator::generate(std::size_t first, int count, float* dx, float* dy,
     std::size_t laser = first % lasers;
     for (int k = 0; k < count; ++column, laser = 0) {
       const int run = static_cast<int>(std::min<std::size_t>(lasers - laser, static_cast<std::size_t>(count - k)));
-      const float cc = column_cos_[column], cs = column_sin_[column], t = column_time_[column];
+      // The column's angle here, not in the constructor: a frame's trigonometry then runs in its
+      // blocks, on every thread, instead of before them on one.
+      const int c = columns_[column];
+      const double azimuth = 2 * kPi * c / m.spinning.columns;
+      const auto cc = static_cast<float>(std::cos(azimuth)), cs = static_cast<float>(std::sin(azimuth));
+      const auto t = static_cast<float>(m.spinning.period_s * c / m.spinning.columns);
       (avx512_ ? spinning_column_avx512 : spinning_column_portable)(laser_cos_.data() + laser, laser_sin_.data() + laser, laser_ring_.data() + laser, cc, cs, t, run,
                       dx + k, dy + k, dz + k, time_s + k, ring + k);
       k += run;

@@ -103,7 +103,7 @@ class BeamGenerator {
   std::size_t size_ = 0;
   bool avx512_ = false;
   // spinning
-  std::vector<float> column_cos_, column_sin_, column_time_;
+  std::vector<int> columns_;  // the columns in the window
   std::vector<float> laser_cos_, laser_sin_;
   std::vector<std::uint16_t> laser_ring_;
   // risley
