@@ -10,6 +10,7 @@
 #endif
 
 #include "granary/sim/pose.hpp"
+#include "packet_kernel.hpp"
 
 namespace granary::sim {
 namespace {
@@ -78,19 +79,12 @@ void spinning_column_portable(const float* laser_cos, const float* laser_sin, co
                               float* time_s, std::uint16_t* ring) {
   spinning_column(laser_cos, laser_sin, laser_ring, column_cos, column_sin, time, run, dx, dy, dz, time_s, ring);
 }
-#if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target("avx512f,avx512bw"))) void spinning_column_avx512(
-    const float* laser_cos, const float* laser_sin, const std::uint16_t* laser_ring, float column_cos,
-    float column_sin, float time, int run, float* dx, float* dy, float* dz, float* time_s, std::uint16_t* ring) {
+GRANARY_AVX512_TARGET void spinning_column_avx512(const float* laser_cos, const float* laser_sin,
+                                                  const std::uint16_t* laser_ring, float column_cos,
+                                                  float column_sin, float time, int run, float* dx, float* dy,
+                                                  float* dz, float* time_s, std::uint16_t* ring) {
   spinning_column(laser_cos, laser_sin, laser_ring, column_cos, column_sin, time, run, dx, dy, dz, time_s, ring);
 }
-#else
-void spinning_column_avx512(const float* laser_cos, const float* laser_sin, const std::uint16_t* laser_ring,
-                            float column_cos, float column_sin, float time, int run, float* dx, float* dy, float* dz,
-                            float* time_s, std::uint16_t* ring) {
-  spinning_column(laser_cos, laser_sin, laser_ring, column_cos, column_sin, time, run, dx, dy, dz, time_s, ring);
-}
-#endif
 
 // Pass 1 of the Risley beams: the rotating deflections (u, v), each the emitter's offset plus
 // both prisms' (p, q), summed in that order; the prisms turn by one step a shot (a recurrence).
@@ -137,9 +131,8 @@ void risley_pass1_portable(const RisleyPass1& k, PrismState& state, int m, float
 // The same on AVX-512 for up to 8 emitters: a shot's emitters as the lanes of one vector (the
 // same additions and roundings lane by lane, so the same floats).
 #if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target("avx512f,avx512bw,avx512vl"))) void risley_pass1_avx512(const RisleyPass1& k, PrismState& state,
-                                                                              int m, float* u, float* v,
-                                                                              float* time_s, std::uint16_t* ring) {
+GRANARY_AVX512_TARGET void risley_pass1_avx512(const RisleyPass1& k, PrismState& state, int m, float* u, float* v,
+                                               float* time_s, std::uint16_t* ring) {
   PrismState st = state;
   const __m128i lane = _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7);
   for (int j = 0; j < m;) {
@@ -149,8 +142,10 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void risley_pass1_avx512(co
     const float t = static_cast<float>(static_cast<double>(st.shot) * k.shot_dt_s);
     const __m512d x = _mm512_maskz_loadu_pd(mask, k.ex + st.emitter);
     const __m512d y = _mm512_maskz_loadu_pd(mask, k.ey + st.emitter);
-    _mm256_mask_storeu_ps(u + j, mask, _mm512_maskz_cvtpd_ps(mask, _mm512_add_pd(_mm512_add_pd(x, _mm512_set1_pd(p1)), _mm512_set1_pd(p2))));
-    _mm256_mask_storeu_ps(v + j, mask, _mm512_maskz_cvtpd_ps(mask, _mm512_add_pd(_mm512_add_pd(y, _mm512_set1_pd(q1)), _mm512_set1_pd(q2))));
+    const __m512d uu = _mm512_add_pd(_mm512_add_pd(x, _mm512_set1_pd(p1)), _mm512_set1_pd(p2));
+    const __m512d vv = _mm512_add_pd(_mm512_add_pd(y, _mm512_set1_pd(q1)), _mm512_set1_pd(q2));
+    _mm256_mask_storeu_ps(u + j, mask, _mm512_maskz_cvtpd_ps(mask, uu));
+    _mm256_mask_storeu_ps(v + j, mask, _mm512_maskz_cvtpd_ps(mask, vv));
     _mm256_mask_storeu_ps(time_s + j, mask, _mm256_set1_ps(t));
     _mm_mask_storeu_epi16(ring + j, mask, _mm_add_epi16(lane, _mm_set1_epi16(static_cast<short>(st.emitter))));
     j += run;
@@ -183,20 +178,10 @@ __attribute__((always_inline)) inline void risley_directions(const float* u, con
 void risley_directions_portable(const float* u, const float* v, int m, float* axial, float* across1, float* across2) {
   risley_directions(u, v, m, axial, across1, across2);
 }
-#if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target("avx512f"))) void risley_directions_avx512(const float* u, const float* v, int m, float* axial,
-                                                                 float* across1, float* across2) {
+GRANARY_AVX512_TARGET void risley_directions_avx512(const float* u, const float* v, int m, float* axial,
+                                                    float* across1, float* across2) {
   risley_directions(u, v, m, axial, across1, across2);
 }
-bool avx512_generation_available() {
-  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
-}
-#else
-void risley_directions_avx512(const float* u, const float* v, int m, float* axial, float* across1, float* across2) {
-  risley_directions(u, v, m, axial, across1, across2);
-}
-bool avx512_generation_available() { return false; }
-#endif
 
 }  // namespace
 
@@ -301,7 +286,7 @@ Eigen::Vector3d risley_direction(const RisleyPattern& r, double d1, double d2, s
 }  // namespace
 
 BeamGenerator::BeamGenerator(const LidarModel& model, const AzimuthWindow& window, bool vectorised)
-    : model_(&model), avx512_(vectorised && avx512_generation_available()) {
+    : model_(&model), avx512_(vectorised && detail::avx512_path_available()) {
   model.validate();
   if (model.pattern == ScanPattern::kSpinning) {
     const auto& s = model.spinning;
@@ -374,8 +359,9 @@ void BeamGenerator::generate(std::size_t first, int count, float* dx, float* dy,
       const double azimuth = 2 * kPi * c / m.spinning.columns;
       const auto cc = static_cast<float>(std::cos(azimuth)), cs = static_cast<float>(std::sin(azimuth));
       const auto t = static_cast<float>(m.spinning.period_s * c / m.spinning.columns);
-      (avx512_ ? spinning_column_avx512 : spinning_column_portable)(laser_cos_.data() + laser, laser_sin_.data() + laser, laser_ring_.data() + laser, cc, cs, t, run,
-                      dx + k, dy + k, dz + k, time_s + k, ring + k);
+      (avx512_ ? spinning_column_avx512 : spinning_column_portable)(laser_cos_.data() + laser, laser_sin_.data() + laser,
+                                                                    laser_ring_.data() + laser, cc, cs, t, run, dx + k,
+                                                                    dy + k, dz + k, time_s + k, ring + k);
       k += run;
     }
     return;

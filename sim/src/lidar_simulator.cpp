@@ -163,23 +163,14 @@ void trace_still_block_portable(const RayCaster& caster, const float* R, const f
                                 const float* dy, const float* dz, int beams, RTCRayHit16& rh, BlockHits& hits) {
   trace_still_block(caster, R, o, far, dx, dy, dz, beams, rh, hits);
 }
-#if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target("avx512f"))) void trace_still_block_avx512(const RayCaster& caster, const float* R,
-                                                                 const float* o, float far, const float* dx,
-                                                                 const float* dy, const float* dz, int beams,
-                                                                 RTCRayHit16& rh, BlockHits& hits) {
+GRANARY_AVX512_TARGET void trace_still_block_avx512(const RayCaster& caster, const float* R, const float* o,
+                                                    float far, const float* dx, const float* dy, const float* dz,
+                                                    int beams, RTCRayHit16& rh, BlockHits& hits) {
   trace_still_block(caster, R, o, far, dx, dy, dz, beams, rh, hits);
 }
-#else
-void trace_still_block_avx512(const RayCaster& caster, const float* R, const float* o, float far, const float* dx,
-                              const float* dy, const float* dz, int beams, RTCRayHit16& rh, BlockHits& hits) {
-  trace_still_block(caster, R, o, far, dx, dy, dz, beams, rh, hits);
-}
-#endif
 
-// Traces beams [first, first + count) and writes their returns where `placer` says; returns the
-// count.
-std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRequest& request,
+// Traces beams [first, first + count) and writes their returns where `placer` says.
+void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRequest& request,
                         const ScanSetup& s, std::size_t first_beam, std::size_t beams, const BlockPlacer& placer) {
   const LidarPhysics& p = *s.physics;
   const Eigen::Matrix3f R = request.T_world_sensor.linear().cast<float>();
@@ -215,7 +206,7 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
     const PacketLanes block{hits.t,     hits.ng_x, hits.ng_y, hits.ng_z, hits.dir_x, hits.dir_y, hits.dir_z, hits.geom,
                             hits.prim,  block_dx,  block_dy,  block_dz,  block_tm,   block_ring, first_beam,
                             static_cast<int>(beams)};
-    return s.packet_points(s, block, placer);
+    s.packet_points(s, block, placer);
   };
   if (s.single_echo && !moving && !s.jitter) {
     const float rows[9] = {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)};
@@ -223,7 +214,8 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
     const auto trace = request.simd == Simd::kAuto && avx512_path_available() ? trace_still_block_avx512
                                                                                : trace_still_block_portable;
     trace(caster, rows, origin, s.far, block_dx, block_dy, block_dz, static_cast<int>(beams), rh, hits);
-    return single_echo_points();
+    single_echo_points();
+    return;
   }
 
   for (std::size_t first = first_beam; first < first_beam + beams; first += kPacket) {
@@ -374,10 +366,12 @@ std::size_t trace_block(const RayCaster& caster, const BeamGenerator& gen, const
       }
     }
   }
-  if (s.single_echo) return single_echo_points();
+  if (s.single_echo) {
+    single_echo_points();
+    return;
+  }
   const auto count = static_cast<std::size_t>(write - out);
   std::memcpy(static_cast<void*>(placer(count)), out, count * sizeof(LidarPoint));
-  return count;
 }
 
 // Each block's place in the scan: right after the block before it. A block that knows where its

@@ -13,6 +13,15 @@ namespace granary::sim {
 struct FaceRecord;
 }
 
+// Marks a function that GCC builds for AVX-512 inside a file built for baseline x86-64, to be
+// called only where detail::avx512_path_available(); elsewhere it is a plain second copy, never
+// chosen.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define GRANARY_AVX512_TARGET __attribute__((target("avx512f,avx512dq,avx512bw,avx512vl")))
+#else
+#define GRANARY_AVX512_TARGET
+#endif
+
 namespace granary::sim::detail {
 
 constexpr int kPacket = 16;
@@ -34,8 +43,8 @@ struct BlockPlacer {
   unsigned char* operator()(std::size_t count) const { return place(context, count); }
 };
 
-// A traced block's points: written where `placer` says; returns their count.
-using PacketPoints = std::size_t (*)(const ScanSetup& s, const PacketLanes& lanes, const BlockPlacer& placer);
+// A traced block's points, written where `placer` says.
+using PacketPoints = void (*)(const ScanSetup& s, const PacketLanes& lanes, const BlockPlacer& placer);
 
 // Everything constant over one scan, precomputed for the beam loop.
 struct ScanSetup {
@@ -116,10 +125,10 @@ constexpr std::size_t kPointBytes = 32;
 
 // The common case (one ray and at most one echo per beam) straight from a traced block to
 // points: counts the returning beams, asks `placer` where their points go, writes them there in
-// beam order and nowhere else; returns the count. The portable path, and the same on AVX-512
-// (AVX512F/DQ/BW/VL), to be called only where avx512_path_available().
-std::size_t single_echo_points(const ScanSetup& s, const PacketLanes& lanes, const BlockPlacer& placer);
-std::size_t single_echo_points_avx512(const ScanSetup& s, const PacketLanes& lanes, const BlockPlacer& placer);
+// beam order and nowhere else. The portable path, and the same on AVX-512 (AVX512F/DQ/BW/VL), to
+// be called only where avx512_path_available().
+void single_echo_points(const ScanSetup& s, const PacketLanes& lanes, const BlockPlacer& placer);
+void single_echo_points_avx512(const ScanSetup& s, const PacketLanes& lanes, const BlockPlacer& placer);
 // Built with the AVX-512 path and running on a CPU (and OS) that has it.
 bool avx512_path_available();
 

@@ -32,8 +32,7 @@ void packet_physics(const ScanSetup& s, const PacketLanes& block, int at, BlockR
   int* face = out.face + at;
   int* advance = out.advance + at;
   float cosine[kPacket];
-  // Branch-free first, so that the compiler vectorises the square roots and divisions.
-  for (int k = 0; k < kPacket; ++k) {
+  for (int k = 0; k < kPacket; ++k) {  // every lane: a missed one's is never read
     cosine[k] = cos_incidence(block.ng_x[at + k], block.ng_y[at + k], block.ng_z[at + k], block.dir_x[at + k],
                               block.dir_y[at + k], block.dir_z[at + k]);
   }
@@ -123,14 +122,13 @@ void write_points(const ScanSetup& s, const PacketLanes& block, const BlockRetur
 
 }  // namespace
 
-std::size_t single_echo_points(const ScanSetup& s, const PacketLanes& block, const BlockPlacer& placer) {
+void single_echo_points(const ScanSetup& s, const PacketLanes& block, const BlockPlacer& placer) {
   BlockReturns returns;  // lanes past n: read by the SSE groups, never written out
   for (int at = 0; at < block.n; at += kPacket) packet_physics(s, block, at, returns);
   std::size_t count = 0;
   for (int k = 0; k < block.n; ++k) count += static_cast<std::size_t>(returns.advance[k]);
   auto* write = reinterpret_cast<LidarPoint*>(placer(count));
   write_points(s, block, returns, write, write + count);
-  return count;
 }
 
 // The layouts the AVX-512 path writes and reads by offset (packet_kernel.hpp).
@@ -142,7 +140,7 @@ static_assert(sizeof(FaceRecord) == 8 && offsetof(FaceRecord, plane_id) == 0 && 
 
 #if !defined(GRANARY_AVX512_PATH)
 bool avx512_path_available() { return false; }
-std::size_t single_echo_points_avx512(const ScanSetup&, const PacketLanes&, const BlockPlacer&) { return 0; }
+void single_echo_points_avx512(const ScanSetup&, const PacketLanes&, const BlockPlacer&) {}
 #endif
 
 }  // namespace granary::sim::detail

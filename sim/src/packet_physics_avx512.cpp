@@ -203,8 +203,7 @@ inline void draw(const ScanSetup& s, const PacketLanes& in, int at, const float*
 // truths into memory order.
 inline unsigned char* points(const ScanSetup& s, const PacketLanes& in, int at, const PacketState& st,
                              const float* range_in, const float* signal_in, const int* label_in, unsigned char* write) {
-  const int count = __builtin_popcount(st.advance);
-  if (count == 0) return write;
+  const int count = __builtin_popcount(st.advance);  // at least one: the caller skips the others
   const __m512i kept =
       _mm512_maskz_compress_epi32(st.advance, _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0));
   const __m512i lane_order = _mm512_set_epi32(15, 11, 7, 3, 14, 10, 6, 2, 13, 9, 5, 1, 12, 8, 4, 0);
@@ -252,7 +251,7 @@ inline unsigned char* points(const ScanSetup& s, const PacketLanes& in, int at, 
 
 // Stage by stage over the block's packets: each stage's packets are independent of one another,
 // so the core overlaps their gathers and long chains instead of waiting on each in turn.
-std::size_t single_echo_points_avx512(const ScanSetup& s, const PacketLanes& block, const BlockPlacer& placer) {
+void single_echo_points_avx512(const ScanSetup& s, const PacketLanes& block, const BlockPlacer& placer) {
   alignas(64) float signal[kMaxBlockBeams], r_max_sq[kMaxBlockBeams], range[kMaxBlockBeams];
   alignas(64) int label[kMaxBlockBeams];
   PacketState state[kMaxBlockBeams / kPacket];
@@ -272,7 +271,6 @@ std::size_t single_echo_points_avx512(const ScanSetup& s, const PacketLanes& blo
     const int at = k * kPacket;
     if (state[k].advance) write = points(s, block, at, state[k], range + at, signal + at, label + at, write);
   }
-  return count;
 }
 
 }  // namespace granary::sim::detail
