@@ -24,8 +24,14 @@ namespace {
 
 using namespace detail;
 
-constexpr std::size_t kBlockBeams = BeamGenerator::kBlock;  // one TBB task
-static_assert(kBlockBeams <= kMaxBlockBeams && kBlockBeams % kPacket == 0);
+// One unit of parallel work, and of placement in the scan: four generator blocks, 2048 beams.
+// Each handoff between threads (taking a block, reading where the one before ends) moves a
+// cache line from the other core, about 230 ns one way on the 2-vCPU machines measured
+// (docs/benchmarks.md), so fewer, larger blocks scale better. A block's arrays take about
+// 140 KB of the worker's stack (TBB's are 4 MB).
+constexpr std::size_t kBlockBeams = 4 * BeamGenerator::kBlock;
+static_assert(kBlockBeams <= kMaxBlockBeams && kBlockBeams % kPacket == 0 &&
+              kBlockBeams % BeamGenerator::kBlock == 0);
 constexpr int kMaxSubrays = 16;
 
 struct Echo {
@@ -182,7 +188,10 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
   // last beam get a harmless unit direction.
   alignas(64) float block_dx[kBlockBeams], block_dy[kBlockBeams], block_dz[kBlockBeams], block_tm[kBlockBeams];
   alignas(64) std::uint16_t block_ring[kBlockBeams];
-  gen.generate(first_beam, static_cast<int>(beams), block_dx, block_dy, block_dz, block_tm, block_ring);
+  for (std::size_t k = 0; k < beams; k += BeamGenerator::kBlock) {  // the generator's own blocks
+    gen.generate(first_beam + k, static_cast<int>(std::min(BeamGenerator::kBlock, beams - k)), block_dx + k,
+                 block_dy + k, block_dz + k, block_tm + k, block_ring + k);
+  }
   for (std::size_t k = beams; k < kBlockBeams && k % kPacket != 0; ++k) {
     block_dx[k] = 1, block_dy[k] = 0, block_dz[k] = 0, block_tm[k] = 0, block_ring[k] = 0;
   }
@@ -203,6 +212,7 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
   // the block is traced: the packets' physics are independent, so the core overlaps them.
   BlockHits hits;
   const auto single_echo_points = [&] {
+    placer.prefetch();  // the block is traced: its place is asked for within the microsecond
     const PacketLanes block{hits.t,     hits.ng_x, hits.ng_y, hits.ng_z, hits.dir_x, hits.dir_y, hits.dir_z, hits.geom,
                             hits.prim,  block_dx,  block_dy,  block_dz,  block_tm,   block_ring, first_beam,
                             static_cast<int>(beams)};
@@ -380,65 +390,69 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
 // (block b's slot starts at b * slot points, past every earlier block's place) and waits there
 // to be moved into place by whichever thread first finds its predecessor's end published, itself
 // included. No thread ever waits for another, and every point is written at most twice.
+//
+// Block b's link holds its end and whether block b + 1 waits in its slot: the thread that
+// publishes b's end then checks on b + 1 in the same cache line, and the common path (in place)
+// takes one lock-free read of another thread's line and one exchange on its own.
 class BlockChain {
  public:
   BlockChain(std::size_t blocks, LidarPoint* points, std::size_t slot)
-      : blocks_(blocks),
-        slot_(slot),
-        points_(points),
-        ends_(new std::atomic<std::size_t>[blocks]),
-        state_(new std::atomic<int>[blocks]),
-        counts_(blocks, 0),
-        in_place_(blocks, 0) {
-    for (std::size_t b = 0; b < blocks; ++b) {
-      ends_[b].store(kUnknown, std::memory_order_relaxed);
-      state_[b].store(kRunning, std::memory_order_relaxed);
+      : blocks_(blocks), slot_(slot), points_(points), links_(new Link[blocks]) {}
+  // Where block b writes its `count` points; `in_place` tells written() which way it went.
+  LidarPoint* place(std::size_t b, std::size_t count, bool& in_place) {
+    const std::size_t start = b == 0 ? 0 : links_[b - 1].end.load(std::memory_order_seq_cst);
+    in_place = start != kUnknown;
+    if (!in_place) {
+      links_[b - 1].next_count = count;
+      return points_ + b * slot_;
     }
-  }
-  // Where block b writes its `count` points.
-  LidarPoint* place(std::size_t b, std::size_t count) {
-    counts_[b] = count;
-    const std::size_t start = b == 0 ? 0 : ends_[b - 1].load(std::memory_order_seq_cst);
-    if (start == kUnknown) return points_ + b * slot_;
-    in_place_[b] = 1;
-    ends_[b].store(start + count, std::memory_order_seq_cst);
+    links_[b].end.store(start + count, std::memory_order_seq_cst);
     return points_ + start;
   }
   // Block b's points are written where place() said.
-  void written(std::size_t b) {
-    if (in_place_[b]) {
+  void written(std::size_t b, bool in_place) {
+    if (in_place) {
       settle_from(b + 1);
       return;
     }
-    state_[b].store(kWaiting, std::memory_order_seq_cst);
+    Link& before = links_[b - 1];
+    before.next_state.store(kWaiting, std::memory_order_seq_cst);
     // Its predecessor may have published its end since place(), and found b still running.
-    if (ends_[b - 1].load(std::memory_order_seq_cst) != kUnknown) settle_from(b);
+    if (before.end.load(std::memory_order_seq_cst) != kUnknown) settle_from(b);
   }
+  // The line place(b) reads: the one before's link, written by another thread.
+  const void* read_by_place(std::size_t b) const { return b == 0 ? nullptr : &links_[b - 1]; }
   // The points in place, once every block is written.
-  std::size_t size() const { return blocks_ == 0 ? 0 : ends_[blocks_ - 1].load(std::memory_order_acquire); }
+  std::size_t size() const { return blocks_ == 0 ? 0 : links_[blocks_ - 1].end.load(std::memory_order_acquire); }
 
  private:
   static constexpr std::size_t kUnknown = std::numeric_limits<std::size_t>::max();
   enum State : int { kRunning, kWaiting, kClaimed };
+  struct alignas(64) Link {
+    std::atomic<std::size_t> end{kUnknown};  // this block's end, once known
+    std::atomic<int> next_state{kRunning};   // the next block's
+    std::size_t next_count = 0;              // the next block's points, written before it waits
+  };
   // Block b - 1's end is published: moves b into place if it is waiting in its slot, then its
   // successors while they are too. A block still running places itself.
   void settle_from(std::size_t b) {
     for (; b < blocks_; ++b) {
+      Link& before = links_[b - 1];
+      // A plain load first: the exchange that published b - 1's end already ordered it.
+      if (before.next_state.load(std::memory_order_seq_cst) != kWaiting) return;
       int expected = kWaiting;
-      if (!state_[b].compare_exchange_strong(expected, kClaimed, std::memory_order_seq_cst)) return;
-      const std::size_t start = ends_[b - 1].load(std::memory_order_acquire);
+      if (!before.next_state.compare_exchange_strong(expected, kClaimed, std::memory_order_seq_cst)) return;
+      const std::size_t start = before.end.load(std::memory_order_acquire);
       if (start != b * slot_) {
-        std::memmove(static_cast<void*>(points_ + start), points_ + b * slot_, counts_[b] * sizeof(LidarPoint));
+        std::memmove(static_cast<void*>(points_ + start), points_ + b * slot_,
+                     before.next_count * sizeof(LidarPoint));
       }
-      ends_[b].store(start + counts_[b], std::memory_order_seq_cst);
+      links_[b].end.store(start + before.next_count, std::memory_order_seq_cst);
     }
   }
   std::size_t blocks_, slot_;
   LidarPoint* points_;
-  std::unique_ptr<std::atomic<std::size_t>[]> ends_;
-  std::unique_ptr<std::atomic<int>[]> state_;
-  std::vector<std::size_t> counts_;  // each written by its block's thread before it waits
-  std::vector<char> in_place_;       // each read and written by its block's thread only
+  std::unique_ptr<Link[]> links_;
 };
 
 }  // namespace
@@ -497,15 +511,17 @@ void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/,
       struct Context {
         BlockChain* chain;
         std::size_t block;
-      } context{&chain, b};
+        bool in_place;
+      } context{&chain, b, false};
       const BlockPlacer placer{[](void* c, std::size_t count) {
                                  auto* x = static_cast<Context*>(c);
-                                 return reinterpret_cast<unsigned char*>(x->chain->place(x->block, count));
+                                 LidarPoint* at = x->chain->place(x->block, count, x->in_place);
+                                 return reinterpret_cast<unsigned char*>(at);
                                },
-                               &context};
+                               &context, chain.read_by_place(b)};
       const std::size_t first = b * kBlockBeams;
       trace_block(caster, gen, request, s, first, std::min(kBlockBeams, beams - first), placer);
-      chain.written(b);
+      chain.written(b, context.in_place);
     }
   }, tbb::simple_partitioner());
   const std::size_t size = chain.size();

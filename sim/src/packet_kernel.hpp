@@ -40,7 +40,11 @@ struct PacketLanes;
 struct BlockPlacer {
   unsigned char* (*place)(void* context, std::size_t count);
   void* context;
+  const void* ahead;  // memory place() will read, or null: worth prefetching a little before
   unsigned char* operator()(std::size_t count) const { return place(context, count); }
+  void prefetch() const {
+    if (ahead != nullptr) __builtin_prefetch(ahead);
+  }
 };
 
 // A traced block's points, written where `placer` says.
@@ -91,8 +95,8 @@ constexpr float kDropoutMarginLimit = 40.0f;
 // random.hpp's kNormalCells, for the file that cannot include it (packet_physics.cpp asserts it).
 constexpr int kQuantileCells = 4096;
 
-// The most beams the casting loop hands over at once (BeamGenerator::kBlock, asserted there).
-constexpr int kMaxBlockBeams = 512;
+// The most beams the casting loop hands over at once (four BeamGenerator blocks, asserted there).
+constexpr int kMaxBlockBeams = 2048;
 
 // A traced block of beams: Embree's lanes (SoA) and the beams' sensor-frame directions, times and
 // rings, every array readable up to the next multiple of kPacket past n.

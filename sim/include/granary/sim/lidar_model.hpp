@@ -90,8 +90,8 @@ class BeamGenerator {
   // `vectorised`: the spinning columns and the Risley deflections and directions on AVX-512
   // where the CPU has it (the same floats as without; false is for the test that shows it).
   explicit BeamGenerator(const LidarModel& model, const AzimuthWindow& window = {}, bool vectorised = true);
-  // Beams are generated, and traced, in blocks of kBlock from multiples of kBlock: the unit of
-  // parallel work, so that a beam never depends on the thread count.
+  // Beams are generated in blocks of kBlock from multiples of kBlock (the simulator's unit of
+  // parallel work is four of them), so that a beam never depends on the thread count.
   static constexpr std::size_t kBlock = 512;
   std::size_t size() const { return size_; }
   // Beams [first, first + count) into SoA arrays; the casting loop asks for one block at a time.
