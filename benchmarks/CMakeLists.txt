@@ -13,3 +13,14 @@ granary_benchmark(sim_bench sim_bench.cpp)
 granary_benchmark(registration_bench registration_bench.cpp)
 granary_benchmark(sweep_bench sweep_bench.cpp)
 granary_benchmark(scene_bench scene_bench.cpp)
+
+# scripts/bench-compare (interleaved rounds, minimum times, Simulate / Bare ratios) on one
+# round of one sensor: it keeps reading what sim_bench prints. Timing is still not asserted.
+add_test(NAME bench_compare_smoke
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/bench-compare --rounds 1 --filter "BM_(Simulate|BareEmbree)/avia"
+                 $<TARGET_FILE:sim_bench>)
+set_tests_properties(bench_compare_smoke PROPERTIES PASS_REGULAR_EXPRESSION "ratio avia +[0-9]+\\.[0-9]+")
+add_test(NAME bench_compare_rejects_bad_rounds
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/bench-compare --rounds none $<TARGET_FILE:sim_bench>)
+set_tests_properties(bench_compare_rejects_bad_rounds PROPERTIES
+                     PASS_REGULAR_EXPRESSION "--rounds: expected a positive integer, got 'none'")
