@@ -131,27 +131,46 @@ void risley_pass1_portable(const RisleyPass1& k, PrismState& state, int m, float
 // The same on AVX-512 for up to 8 emitters: a shot's emitters as the lanes of one vector (the
 // same additions and roundings lane by lane, so the same floats).
 #if defined(__x86_64__) && defined(__GNUC__)
+// One shot's emitters [st.emitter, st.emitter + popcount(mask)), their offsets in x and y, into
+// u, v, time_s and ring.
+GRANARY_AVX512_TARGET __attribute__((always_inline)) inline void risley_shot_avx512(
+    const RisleyPass1& k, const PrismState& st, __mmask8 mask, __m512d x, __m512d y, float* u, float* v,
+    float* time_s, std::uint16_t* ring) {
+  const double p1 = k.dev1 * st.c1, p2 = k.dev2 * st.c2, q1 = k.dev1 * st.s1, q2 = k.dev2 * st.s2;
+  const float t = static_cast<float>(static_cast<double>(st.shot) * k.shot_dt_s);
+  const __m512d uu = _mm512_add_pd(_mm512_add_pd(x, _mm512_set1_pd(p1)), _mm512_set1_pd(p2));
+  const __m512d vv = _mm512_add_pd(_mm512_add_pd(y, _mm512_set1_pd(q1)), _mm512_set1_pd(q2));
+  _mm256_mask_storeu_ps(u, mask, _mm512_maskz_cvtpd_ps(mask, uu));
+  _mm256_mask_storeu_ps(v, mask, _mm512_maskz_cvtpd_ps(mask, vv));
+  _mm256_mask_storeu_ps(time_s, mask, _mm256_set1_ps(t));
+  const __m128i lane = _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7);
+  _mm_mask_storeu_epi16(ring, mask, _mm_add_epi16(lane, _mm_set1_epi16(static_cast<short>(st.emitter))));
+}
 GRANARY_AVX512_TARGET void risley_pass1_avx512(const RisleyPass1& k, PrismState& state, int m, float* u, float* v,
                                                float* time_s, std::uint16_t* ring) {
   PrismState st = state;
-  const __m128i lane = _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7);
-  for (int j = 0; j < m;) {
-    const int run = static_cast<int>(std::min<std::size_t>(k.emitters - st.emitter, static_cast<std::size_t>(m - j)));
+  const int emitters = static_cast<int>(k.emitters);
+  // A shot cut by the block's start or end, under its own mask.
+  const auto partial = [&k, &st, u, v, time_s, ring](int j, int run) GRANARY_AVX512_TARGET {
     const auto mask = static_cast<__mmask8>((1u << run) - 1);
-    const double p1 = k.dev1 * st.c1, p2 = k.dev2 * st.c2, q1 = k.dev1 * st.s1, q2 = k.dev2 * st.s2;
-    const float t = static_cast<float>(static_cast<double>(st.shot) * k.shot_dt_s);
-    const __m512d x = _mm512_maskz_loadu_pd(mask, k.ex + st.emitter);
-    const __m512d y = _mm512_maskz_loadu_pd(mask, k.ey + st.emitter);
-    const __m512d uu = _mm512_add_pd(_mm512_add_pd(x, _mm512_set1_pd(p1)), _mm512_set1_pd(p2));
-    const __m512d vv = _mm512_add_pd(_mm512_add_pd(y, _mm512_set1_pd(q1)), _mm512_set1_pd(q2));
-    _mm256_mask_storeu_ps(u + j, mask, _mm512_maskz_cvtpd_ps(mask, uu));
-    _mm256_mask_storeu_ps(v + j, mask, _mm512_maskz_cvtpd_ps(mask, vv));
-    _mm256_mask_storeu_ps(time_s + j, mask, _mm256_set1_ps(t));
-    _mm_mask_storeu_epi16(ring + j, mask, _mm_add_epi16(lane, _mm_set1_epi16(static_cast<short>(st.emitter))));
-    j += run;
+    risley_shot_avx512(k, st, mask, _mm512_maskz_loadu_pd(mask, k.ex + st.emitter),
+                       _mm512_maskz_loadu_pd(mask, k.ey + st.emitter), u + j, v + j, time_s + j, ring + j);
     st.emitter += static_cast<std::size_t>(run);
     if (st.emitter == k.emitters) next_shot(k, st);
+  };
+  int j = 0;
+  if (st.emitter != 0) {
+    j = std::min(emitters - static_cast<int>(st.emitter), m);
+    partial(0, j);
   }
+  // Whole shots: the emitters' offsets and the mask loaded once.
+  const auto whole = static_cast<__mmask8>((1u << emitters) - 1);
+  const __m512d x = _mm512_maskz_loadu_pd(whole, k.ex), y = _mm512_maskz_loadu_pd(whole, k.ey);
+  for (; j + emitters <= m; j += emitters) {
+    risley_shot_avx512(k, st, whole, x, y, u + j, v + j, time_s + j, ring + j);
+    next_shot(k, st);
+  }
+  if (j < m) partial(j, m - j);
   state = st;
 }
 #else
