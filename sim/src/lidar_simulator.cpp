@@ -176,8 +176,8 @@ GRANARY_AVX512_TARGET void trace_still_block_avx512(const RayCaster& caster, con
 }
 
 // Traces beams [first, first + count) and writes their returns where `placer` says.
-void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRequest& request,
-                        const ScanSetup& s, std::size_t first_beam, std::size_t beams, const BlockPlacer& placer) {
+void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRequest& request, const ScanSetup& s,
+                 std::size_t first_beam, std::size_t beams, const BlockPlacer& placer) {
   const LidarPhysics& p = *s.physics;
   const Eigen::Matrix3f R = request.T_world_sensor.linear().cast<float>();
   const Eigen::Vector3f o = request.T_world_sensor.translation().cast<float>();

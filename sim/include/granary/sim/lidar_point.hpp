@@ -15,7 +15,7 @@ namespace granary::sim {
 // 32 bytes, two 16-byte halves: x y z intensity | ring time label plane_id (PCL's
 // PCL_ADD_POINT4D would pad x y z to 16 bytes and the point to 48; a dense frame writes a third
 // less without it). An aggregate, so that a value-initialised point is all zero bytes, padding
-// included, and PCD files are the same byte for byte.
+// included, and scans compare byte for byte (the PCD file packs the fields, without padding).
 struct EIGEN_ALIGN16 LidarPoint {
   float x, y, z;           // metres (sensor frame)
   float intensity;         // Lambertian return strength, 0 .. 100
