@@ -13,6 +13,7 @@ function(granary_test_binary name)
 endfunction()
 
 granary_test_binary(scenes_tests
+  scenes/scene_test.cpp
   scenes/warehouse_test.cpp
   scenes/grain_surface_test.cpp
   scenes/silo_test.cpp

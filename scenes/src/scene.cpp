@@ -43,6 +43,9 @@ Scene::Scene() {
 }
 
 int Scene::add_plane(const Plane& plane) {
+  if (planes_.size() >= static_cast<std::size_t>(kMaxPlanes)) {
+    throw std::length_error("Scene::add_plane: more than " + std::to_string(kMaxPlanes) + " planes");
+  }
   planes_.push_back(plane);
   return static_cast<int>(planes_.size()) - 1;
 }

@@ -83,8 +83,7 @@ RayCaster::RayCaster(const scenes::Scene& scene) : device_(std::make_shared<Embr
   faces_.resize(mesh.n_faces());
   for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
     const scenes::FaceTruth truth = scene.truth(static_cast<int>(f));
-    faces_[f].plane_id = truth.plane_id;
-    faces_[f].label = static_cast<std::uint16_t>(truth.semantic);
+    faces_[f] = FaceRecord::of(truth.plane_id, truth.semantic);
   }
 }
 

@@ -363,8 +363,8 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
           if (s.noisy) range += (s.sigma0 + s.sigma_per_m * range) * fast_normalf(s.seed, base + kNoise + j, s.normal_pairs);
           if (range < s.min_range || range > s.cap) continue;
           pt.intensity = 100.0f * signal;
-          pt.label = s.faces[e.face].label;
-          pt.plane_id = s.faces[e.face].plane_id;
+          pt.label = s.faces[e.face].label();
+          pt.plane_id = s.faces[e.face].plane_id();
         }
         if (e.face < 0 && range < s.min_range) continue;
         pt.x = range * dx[k];

@@ -91,8 +91,10 @@ void write_points(const ScanSetup& s, const PacketLanes& block, const BlockRetur
     const FaceRecord& f3 = s.faces[lanes > 3 ? in.face[q + 3] : 0];
     __m128 rings = _mm_castsi128_ps(_mm_unpacklo_epi16(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(ring + q)), zero));
     __m128 times = _mm_loadu_ps(tm + q);
-    __m128 label_words = _mm_castsi128_ps(_mm_set_epi32(f3.label, f2.label, f1.label, f0.label));
-    __m128 plane_words = _mm_castsi128_ps(_mm_set_epi32(f3.plane_id, f2.plane_id, f1.plane_id, f0.plane_id));
+    const __m128i words = _mm_set_epi32(static_cast<int>(f3.word), static_cast<int>(f2.word),
+                                        static_cast<int>(f1.word), static_cast<int>(f0.word));
+    __m128 label_words = _mm_castsi128_ps(_mm_and_si128(words, _mm_set1_epi32(0xff)));
+    __m128 plane_words = _mm_castsi128_ps(_mm_srai_epi32(words, 8));
     _MM_TRANSPOSE4_PS(rings, times, label_words, plane_words);
     const __m128 head[4] = {x, y, z, intensity};
     const __m128 truth[4] = {rings, times, label_words, plane_words};
@@ -113,8 +115,8 @@ void write_points(const ScanSetup& s, const PacketLanes& block, const BlockRetur
     pt.intensity = 100.0f * in.signal[k];
     pt.ring = ring[k];
     pt.time = tm[k];
-    pt.label = f.label;
-    pt.plane_id = f.plane_id;
+    pt.label = f.label();
+    pt.plane_id = f.plane_id();
     write += in.advance[k];
   }
 #endif
@@ -136,7 +138,7 @@ static_assert(kNoHit == RTC_INVALID_GEOMETRY_ID && kQuantileCells == kNormalCell
 static_assert(sizeof(LidarPoint) == kPointBytes && offsetof(LidarPoint, intensity) == 12 &&
               offsetof(LidarPoint, ring) == 16 && offsetof(LidarPoint, time) == 20 &&
               offsetof(LidarPoint, label) == 24 && offsetof(LidarPoint, plane_id) == 28);
-static_assert(sizeof(FaceRecord) == 8 && offsetof(FaceRecord, plane_id) == 0 && offsetof(FaceRecord, label) == 4);
+static_assert(sizeof(FaceRecord) == 4);
 
 #if !defined(GRANARY_AVX512_PATH)
 bool avx512_path_available() { return false; }

@@ -28,7 +28,7 @@ inline float half_power(float margin) {
 }
 
 inline float reflectivity_of(const ScanSetup& s, int face) {
-  return s.reflectivity[std::min<std::uint16_t>(s.faces[face].label, kMaxClasses)];
+  return s.reflectivity[std::min<std::uint16_t>(s.faces[face].label(), kMaxClasses)];
 }
 
 // Loss by dropout of a return at range^2 r_sq whose reach^2 is r_max_sq >= r_sq: probability

@@ -17,20 +17,17 @@ double normal_tail(std::uint64_t bits);  // random.hpp, which this file does not
 namespace granary::sim::detail {
 namespace {
 
-// FaceRecord words (embree_scene.hpp; packet_physics.cpp asserts the layout): plane_id is word 0,
-// the label the low half of word 1.
-constexpr int kFaceWords = 2;
-constexpr int kPlaneWord = 0;
-constexpr int kLabelWord = 1;
+// A FaceRecord is one word (embree_scene.hpp; packet_physics.cpp asserts the size): the plane id
+// in its top 24 bits, the label in its low 8.
+inline __m512i label_of(__m512i face_word) { return _mm512_and_si512(face_word, _mm512_set1_epi32(0xff)); }
+inline __m512i plane_id_of(__m512i face_word) { return _mm512_srai_epi32(face_word, 8); }
 
 constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ULL;
 
 inline __m512i u64(std::uint64_t v) { return _mm512_set1_epi64(static_cast<long long>(v)); }
 
-// splitmix64 of eight counters (random.hpp's counter_bits).
-inline __m512i counter_bits8(std::uint64_t seed, __m512i index) {
-  __m512i x = _mm512_add_epi64(u64(seed), _mm512_mullo_epi64(index, u64(kGolden)));
-  x = _mm512_add_epi64(x, u64(kGolden));
+// splitmix64's output mix of eight states.
+inline __m512i mix8(__m512i x) {
   x = _mm512_mullo_epi64(_mm512_xor_si512(x, _mm512_srli_epi64(x, 30)), u64(0xbf58476d1ce4e5b9ULL));
   x = _mm512_mullo_epi64(_mm512_xor_si512(x, _mm512_srli_epi64(x, 27)), u64(0x94d049bb133111ebULL));
   return _mm512_xor_si512(x, _mm512_srli_epi64(x, 31));
@@ -40,9 +37,18 @@ inline __m512i counter_bits8(std::uint64_t seed, __m512i index) {
 struct Bits16 {
   __m512i lo, hi;
 };
-inline Bits16 counter_bits16(std::uint64_t seed, __m512i base_lo, __m512i base_hi, std::uint64_t slot) {
-  return {counter_bits8(seed, _mm512_add_epi64(base_lo, u64(slot))),
-          counter_bits8(seed, _mm512_add_epi64(base_hi, u64(slot)))};
+// random.hpp's counter_bits for slot `slot` of the sixteen beams from `first_beam` on. Its state
+// seed + (index + 1) * golden, with index = beam * kSlots + slot, is the same modulo 2^64 as
+// seed + (slot + 1) * golden + beam * kSlots * golden: one scalar product a packet, and
+// constant steps between lanes, instead of a 64-bit multiply a lane.
+inline Bits16 counter_bits16(std::uint64_t seed, std::uint64_t first_beam, std::uint64_t slot) {
+  constexpr std::uint64_t kBeamStep = kSlots * kGolden;
+  const __m512i steps = _mm512_set_epi64(static_cast<long long>(7 * kBeamStep), static_cast<long long>(6 * kBeamStep),
+                                         static_cast<long long>(5 * kBeamStep), static_cast<long long>(4 * kBeamStep),
+                                         static_cast<long long>(3 * kBeamStep), static_cast<long long>(2 * kBeamStep),
+                                         static_cast<long long>(kBeamStep), 0);
+  const __m512i lo = _mm512_add_epi64(u64(seed + (slot + 1) * kGolden + first_beam * kBeamStep), steps);
+  return {mix8(lo), mix8(_mm512_add_epi64(lo, u64(8 * kBeamStep)))};
 }
 
 // (bits >> shift) & mask of the sixteen lanes, as sixteen exact floats (values below 2^24).
@@ -129,20 +135,17 @@ struct PacketState {
 };
 
 // Stage 1: the face hit, cos(incidence), signal and reach; the lanes in reach and those whose
-// margin puts them at risk of dropout.
+// margin puts them at risk of dropout. Keeps the faces' records for stage 3.
 inline PacketState reach(const ScanSetup& s, const PacketLanes& in, int at, float* signal_out, float* r_max_sq_out,
-                         int* label_out) {
+                         int* face_word_out) {
   const int n = in.n - at;
   const __mmask16 live = n >= kPacket ? 0xffff : static_cast<__mmask16>((1u << n) - 1);
   const __m512i invalid = _mm512_set1_epi32(static_cast<int>(kNoHit));
   PacketState st{};
   st.hit = _mm512_mask_cmpneq_epi32_mask(live, _mm512_loadu_si512(in.geom_id + at), invalid);
   const __m512i face = _mm512_maskz_mov_epi32(st.hit, _mm512_loadu_si512(in.prim_id + at));
-  const int* iw = reinterpret_cast<const int*>(s.faces);
-  const __m512i label = _mm512_and_si512(
-      _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), st.hit, _mm512_mullo_epi32(face, _mm512_set1_epi32(kFaceWords)),
-                                  iw + kLabelWord, 4),
-      _mm512_set1_epi32(0xffff));
+  const __m512i face_word = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), st.hit, face, s.faces, 4);
+  const __m512i label = label_of(face_word);
   // cos(incidence) from Embree's normal, as cos_incidence() in packet_physics.hpp.
   const __m512 nx = _mm512_loadu_ps(in.ng_x + at), ny = _mm512_loadu_ps(in.ng_y + at), nz = _mm512_loadu_ps(in.ng_z + at);
   const __m512 norm = _mm512_sqrt_ps(
@@ -166,7 +169,7 @@ inline PacketState reach(const ScanSetup& s, const PacketLanes& in, int at, floa
   st.at_risk = _mm512_mask_cmp_ps_mask(st.keep, r_max_sq, _mm512_mul_ps(_mm512_set1_ps(kDropoutMarginLimit), r_sq), _CMP_LT_OQ);
   _mm512_store_ps(signal_out, signal);
   _mm512_store_ps(r_max_sq_out, r_max_sq);
-  _mm512_store_si512(label_out, label);
+  _mm512_store_si512(face_word_out, face_word);
   return st;
 }
 
@@ -175,21 +178,18 @@ inline void draw(const ScanSetup& s, const PacketLanes& in, int at, const float*
                  float* range_out) {
   const LidarPhysics& p = *s.physics;
   __m512 r = _mm512_loadu_ps(in.tfar + at);
-  // Each beam's counter base, (first + k) * kSlots, for lanes 0-7 and 8-15.
-  const __m512i lane = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
-  const __m512i base_lo = _mm512_mullo_epi64(_mm512_add_epi64(u64(in.first + at), lane), u64(kSlots));
-  const __m512i base_hi = _mm512_add_epi64(base_lo, u64(8 * kSlots));
+  const std::uint64_t first_beam = in.first + static_cast<std::uint64_t>(at);
   if (p.dropout && st.at_risk) {
     // Margins of lanes not at risk may be anything; clamped so their (unused) power is finite.
     const __m512 margin = _mm512_min_ps(
         _mm512_max_ps(_mm512_div_ps(_mm512_load_ps(r_max_sq), _mm512_mul_ps(r, r)), _mm512_set1_ps(1.0f)),
         _mm512_set1_ps(64.0f));
-    const __m512 u = uniform16(counter_bits16(s.seed, base_lo, base_hi, kDropout));
+    const __m512 u = uniform16(counter_bits16(s.seed, first_beam, kDropout));
     st.keep &= static_cast<__mmask16>(~_mm512_mask_cmp_ps_mask(st.at_risk, u, half_power16(margin), _CMP_LT_OQ));
   }
   if (s.noisy && st.keep) {
     const __m512 sigma = _mm512_add_ps(_mm512_set1_ps(s.sigma0), _mm512_mul_ps(_mm512_set1_ps(s.sigma_per_m), r));
-    r = _mm512_add_ps(r, _mm512_mul_ps(sigma, normal16(counter_bits16(s.seed, base_lo, base_hi, kNoise), s.normal_pairs)));
+    r = _mm512_add_ps(r, _mm512_mul_ps(sigma, normal16(counter_bits16(s.seed, first_beam, kNoise), s.normal_pairs)));
   }
   st.advance = _mm512_mask_cmp_ps_mask(st.keep, r, _mm512_set1_ps(s.min_range), _CMP_NLT_UQ) &
                _mm512_cmp_ps_mask(r, _mm512_set1_ps(s.cap), _CMP_NGT_UQ);
@@ -201,15 +201,13 @@ inline void draw(const ScanSetup& s, const PacketLanes& in, int at, const float*
 // 0 4 8 12 1 5 9 13 ..., so that the 4 x 4 transposes inside each 128-bit lane leave points
 // 4r .. 4r+3 in order in vector r; one qword permute then interleaves two points' heads and
 // truths into memory order.
-inline unsigned char* points(const ScanSetup& s, const PacketLanes& in, int at, const PacketState& st,
-                             const float* range_in, const float* signal_in, const int* label_in, unsigned char* write) {
+inline unsigned char* points(const PacketLanes& in, int at, const PacketState& st, const float* range_in,
+                             const float* signal_in, const int* face_word_in, unsigned char* write) {
   const int count = __builtin_popcount(st.advance);  // at least one: the caller skips the others
   const __m512i kept =
       _mm512_maskz_compress_epi32(st.advance, _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0));
   const __m512i lane_order = _mm512_set_epi32(15, 11, 7, 3, 14, 10, 6, 2, 13, 9, 5, 1, 12, 8, 4, 0);
   const __m512i order = _mm512_permutexvar_epi32(lane_order, kept);
-  // Position i holds kept point lane_order[i]: a point only where that is below count.
-  const __mmask16 filled = _mm512_cmplt_epi32_mask(lane_order, _mm512_set1_epi32(count));
   const auto take = [order](__m512 v) { return _mm512_permutexvar_ps(order, v); };
   const __m512 range = take(_mm512_load_ps(range_in));
   __m512 head[4], truth[4];
@@ -217,14 +215,9 @@ inline unsigned char* points(const ScanSetup& s, const PacketLanes& in, int at, 
              _mm512_mul_ps(range, take(_mm512_loadu_ps(in.dz + at))),
              take(_mm512_mul_ps(_mm512_set1_ps(100.0f), _mm512_load_ps(signal_in))), head);
   const __m512i rings = _mm512_cvtepu16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(in.ring + at)));
-  const __m512i kept_face = _mm512_permutexvar_epi32(order, _mm512_loadu_si512(in.prim_id + at));
-  const int* iw = reinterpret_cast<const int*>(s.faces);
-  // Positions past the kept points hold lane 0's face, a hit or not: gather only the kept.
-  const __m512i plane_id = _mm512_mask_i32gather_epi32(
-      _mm512_setzero_si512(), filled,
-      _mm512_mullo_epi32(kept_face, _mm512_set1_epi32(kFaceWords)), iw + kPlaneWord, 4);
+  const __m512i face_word = _mm512_permutexvar_epi32(order, _mm512_load_si512(face_word_in));
   transpose4(take(_mm512_castsi512_ps(rings)), take(_mm512_loadu_ps(in.time + at)),
-             take(_mm512_load_ps(reinterpret_cast<const float*>(label_in))), _mm512_castsi512_ps(plane_id), truth);
+             _mm512_castsi512_ps(label_of(face_word)), _mm512_castsi512_ps(plane_id_of(face_word)), truth);
 
   const int words = count * static_cast<int>(kPointBytes / 4);
   auto* out = reinterpret_cast<float*>(write);
@@ -253,12 +246,12 @@ inline unsigned char* points(const ScanSetup& s, const PacketLanes& in, int at, 
 // so the core overlaps their gathers and long chains instead of waiting on each in turn.
 void single_echo_points_avx512(const ScanSetup& s, const PacketLanes& block, const BlockPlacer& placer) {
   alignas(64) float signal[kMaxBlockBeams], r_max_sq[kMaxBlockBeams], range[kMaxBlockBeams];
-  alignas(64) int label[kMaxBlockBeams];
+  alignas(64) int face_word[kMaxBlockBeams];
   PacketState state[kMaxBlockBeams / kPacket];
   const int packets = (block.n + kPacket - 1) / kPacket;
   for (int k = 0; k < packets; ++k) {
     const int at = k * kPacket;
-    state[k] = reach(s, block, at, signal + at, r_max_sq + at, label + at);
+    state[k] = reach(s, block, at, signal + at, r_max_sq + at, face_word + at);
   }
   for (int k = 0; k < packets; ++k) {
     const int at = k * kPacket;
@@ -269,7 +262,7 @@ void single_echo_points_avx512(const ScanSetup& s, const PacketLanes& block, con
   unsigned char* write = placer(count);
   for (int k = 0; k < packets; ++k) {
     const int at = k * kPacket;
-    if (state[k].advance) write = points(s, block, at, state[k], range + at, signal + at, label + at, write);
+    if (state[k].advance) write = points(block, at, state[k], range + at, signal + at, face_word + at, write);
   }
 }
 

@@ -88,6 +88,31 @@ TEST_F(RayCasterTest, BatchCastMatchesSingleCasts) {
   }
 }
 
+// One word holds both: the plane id over its whole range (none, 0, the last a scene may have)
+// and every class.
+TEST(FaceRecordTest, KeepsPlaneIdAndLabelOverTheirWholeRange) {
+  for (const int plane_id : {scenes::kNoPlane, 0, 1, 4095, scenes::kMaxPlanes - 1}) {
+    for (const scenes::SemanticClass c : scenes::all_semantic_classes()) {
+      const FaceRecord f = FaceRecord::of(plane_id, c);
+      EXPECT_EQ(f.plane_id(), plane_id);
+      EXPECT_EQ(f.label(), static_cast<std::uint16_t>(c));
+    }
+  }
+}
+
+// The caster's records carry each face's truth.
+TEST_F(RayCasterTest, FaceRecordsCarryTheSceneTruth) {
+  ASSERT_EQ(caster.faces().size(), scene.num_faces());
+  int with_plane = 0;
+  for (std::size_t f = 0; f < scene.num_faces(); ++f) {
+    const scenes::FaceTruth truth = scene.truth(static_cast<int>(f));
+    EXPECT_EQ(caster.faces()[f].plane_id(), truth.plane_id) << f;
+    EXPECT_EQ(caster.faces()[f].label(), static_cast<std::uint16_t>(truth.semantic)) << f;
+    with_plane += truth.plane_id != scenes::kNoPlane;
+  }
+  EXPECT_GT(with_plane, 0);
+}
+
 TEST(EmbreeDeviceTest, ErrorsSurfaceAsExceptions) {
   EmbreeDevice device;
   RTCGeometry bad = rtcNewGeometry(device.get(), static_cast<RTCGeometryType>(9999));

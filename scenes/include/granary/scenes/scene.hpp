@@ -26,6 +26,9 @@ struct Plane {
 };
 
 inline constexpr int kNoPlane = -1;
+// The most planes a scene holds, ids 0 .. kMaxPlanes - 1: the ray caster keeps a face's plane id
+// in 24 bits of one word with its class (sim/embree_scene.hpp's FaceRecord).
+inline constexpr int kMaxPlanes = 1 << 23;
 
 struct FaceTruth {
   SemanticClass semantic = SemanticClass::kUnknown;
@@ -37,7 +40,7 @@ class Scene {
  public:
   Scene();
 
-  // Registers an analytic plane and returns its id.
+  // Registers an analytic plane and returns its id; throws std::length_error past kMaxPlanes.
   int add_plane(const Plane& plane);
 
   // Adds a polygon (convex, vertices counter-clockwise seen from the visible side) as a fan of

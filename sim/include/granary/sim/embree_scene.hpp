@@ -46,12 +46,19 @@ struct RayHit {
 };
 
 // The truth the casting loop writes into a point of a hit face, by Embree primitive id (the face's
-// normal comes with the hit). Eight bytes, so a scene's records stay in cache.
+// normal comes with the hit): the plane id (24 bits, two's complement; scenes::kMaxPlanes) and
+// the class (8 bits) in one word, so that one load, or one gather of a packet's sixteen lanes,
+// fetches both.
 struct FaceRecord {
-  std::int32_t plane_id;  // the face's analytic plane id, -1 if none
-  std::uint16_t label;    // scenes::SemanticClass
+  std::uint32_t word;  // plane_id << 8 | label
+
+  static FaceRecord of(int plane_id, scenes::SemanticClass label) {
+    return {static_cast<std::uint32_t>(plane_id) << 8 | static_cast<std::uint32_t>(label)};
+  }
+  std::int32_t plane_id() const { return static_cast<std::int32_t>(word) >> 8; }  // -1 if none
+  std::uint16_t label() const { return static_cast<std::uint16_t>(word & 0xffu); }  // scenes::SemanticClass
 };
-static_assert(sizeof(FaceRecord) == 8);
+static_assert(sizeof(FaceRecord) == 4);
 
 // Sets the fields of an N-ray Embree packet that a trace only reads (tnear 0, time 0, every mask
 // bit, lane ids, no flags, no instance). rtcIntersect1/8/16 write only tfar and the hit, so a
