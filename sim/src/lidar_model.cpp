@@ -15,8 +15,9 @@
 namespace granary::sim {
 namespace {
 
-void require(bool condition, const std::string& model, const std::string& field,
-             const std::string& expected) {
+// Plain strings for the field and what it expects: a frame validates its model, and a check that
+// passes builds no string.
+void require(bool condition, const std::string& model, const char* field, const char* expected) {
   if (!condition) throw std::invalid_argument(model + "." + field + ": expected " + expected);
 }
 
@@ -316,9 +317,15 @@ BeamGenerator::BeamGenerator(const LidarModel& model, const AzimuthWindow& windo
                      [&](std::size_t a, std::size_t b) { return s.elevations_rad[a] < s.elevations_rad[b]; });
     laser_ring_.resize(lasers);
     for (std::size_t r = 0; r < lasers; ++r) laser_ring_[order[r]] = static_cast<std::uint16_t>(r);
+    laser_cos_.reserve(lasers);
+    laser_sin_.reserve(lasers);
     for (double e : s.elevations_rad) {
       laser_cos_.push_back(static_cast<float>(std::cos(e)));
       laser_sin_.push_back(static_cast<float>(std::sin(e)));
+    }
+    if (window.full()) {  // every column: columns_ stays empty
+      size_ = static_cast<std::size_t>(s.columns) * lasers;
+      return;
     }
     for (int c = 0; c < s.columns; ++c) {
       const double azimuth = 2 * kPi * c / s.columns;
@@ -374,7 +381,7 @@ void BeamGenerator::generate(std::size_t first, int count, float* dx, float* dy,
       const int run = static_cast<int>(std::min<std::size_t>(lasers - laser, static_cast<std::size_t>(count - k)));
       // The column's angle here, not in the constructor: a frame's trigonometry then runs in its
       // blocks, on every thread, instead of before them on one.
-      const int c = columns_[column];
+      const int c = columns_.empty() ? static_cast<int>(column) : columns_[column];
       const double azimuth = 2 * kPi * c / m.spinning.columns;
       const auto cc = static_cast<float>(std::cos(azimuth)), cs = static_cast<float>(std::sin(azimuth));
       const auto t = static_cast<float>(m.spinning.period_s * c / m.spinning.columns);

@@ -103,7 +103,7 @@ class BeamGenerator {
   std::size_t size_ = 0;
   bool avx512_ = false;
   // spinning
-  std::vector<int> columns_;  // the columns in the window
+  std::vector<int> columns_;  // the columns in the window; empty for the full circle: every column
   std::vector<float> laser_cos_, laser_sin_;
   std::vector<std::uint16_t> laser_ring_;
   // risley
