@@ -24,7 +24,8 @@ namespace {
 
 using namespace detail;
 
-// One unit of parallel work, and of placement in the scan: four generator blocks, 2048 beams.
+// One unit of parallel work, and of placement in the scan: four generator blocks, 2048 beams
+// (BlockLayout makes a frame's last ones a quarter of that).
 // Each handoff between threads (taking a block, reading where the one before ends) moves a
 // cache line from the other core, about 230 ns one way on the 2-vCPU machines measured
 // (docs/benchmarks.md), so fewer, larger blocks scale better. A block's arrays take about
@@ -384,11 +385,29 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
   std::memcpy(static_cast<void*>(placer(count)), out, count * sizeof(LidarPoint));
 }
 
+// A frame's blocks, in scan order: kBlockBeams beams each, but the last workers x kBlockBeams
+// beams in generator blocks of 512. The thread that takes the last block keeps the others
+// waiting until it is done; a quarter of the block is a quarter of that wait (VLP-16, 14 blocks a
+// frame: 4.7 % faster on two threads). Every boundary is a multiple of 512, so the beams, and the
+// scan, are the same whatever the workers.
+struct BlockLayout {
+  static constexpr std::size_t kTailBlock = BeamGenerator::kBlock;
+  std::size_t beams, big, blocks;
+  BlockLayout(std::size_t beams_in, std::size_t workers) : beams(beams_in) {
+    big = (beams - std::min(beams, workers * kBlockBeams)) / kBlockBeams;
+    blocks = big + (beams - big * kBlockBeams + kTailBlock - 1) / kTailBlock;
+  }
+  std::size_t first(std::size_t b) const {
+    return b < big ? b * kBlockBeams : big * kBlockBeams + (b - big) * kTailBlock;
+  }
+  std::size_t size(std::size_t b) const { return std::min(b < big ? kBlockBeams : kTailBlock, beams - first(b)); }
+};
+
 // Each block's place in the scan: right after the block before it. A block that knows where its
 // predecessor ends when it has counted its own points (on one thread, always) publishes its own
 // end at once and writes its points in place. One that does not writes them into its own slot
-// (block b's slot starts at b * slot points, past every earlier block's place) and waits there
-// to be moved into place by whichever thread first finds its predecessor's end published, itself
+// (from its first beam's first echo on, past every earlier block's place) and waits there to be
+// moved into place by whichever thread first finds its predecessor's end published, itself
 // included. No thread ever waits for another, and every point is written at most twice.
 //
 // Block b's link holds its end and whether block b + 1 waits in its slot: the thread that
@@ -396,15 +415,15 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
 // takes one lock-free read of another thread's line and one exchange on its own.
 class BlockChain {
  public:
-  BlockChain(std::size_t blocks, LidarPoint* points, std::size_t slot)
-      : blocks_(blocks), slot_(slot), points_(points), links_(new Link[blocks]) {}
+  BlockChain(const BlockLayout& layout, LidarPoint* points, std::size_t echoes_per_beam)
+      : layout_(layout), blocks_(layout.blocks), echoes_(echoes_per_beam), points_(points), links_(new Link[blocks_]) {}
   // Where block b writes its `count` points; `in_place` tells written() which way it went.
   LidarPoint* place(std::size_t b, std::size_t count, bool& in_place) {
     const std::size_t start = b == 0 ? 0 : links_[b - 1].end.load(std::memory_order_seq_cst);
     in_place = start != kUnknown;
     if (!in_place) {
       links_[b - 1].next_count = count;
-      return points_ + b * slot_;
+      return points_ + slot(b);
     }
     links_[b].end.store(start + count, std::memory_order_seq_cst);
     return points_ + start;
@@ -443,14 +462,16 @@ class BlockChain {
       int expected = kWaiting;
       if (!before.next_state.compare_exchange_strong(expected, kClaimed, std::memory_order_seq_cst)) return;
       const std::size_t start = before.end.load(std::memory_order_acquire);
-      if (start != b * slot_) {
-        std::memmove(static_cast<void*>(points_ + start), points_ + b * slot_,
+      if (start != slot(b)) {
+        std::memmove(static_cast<void*>(points_ + start), points_ + slot(b),
                      before.next_count * sizeof(LidarPoint));
       }
       links_[b].end.store(start + before.next_count, std::memory_order_seq_cst);
     }
   }
-  std::size_t blocks_, slot_;
+  std::size_t slot(std::size_t b) const { return layout_.first(b) * echoes_; }
+  const BlockLayout& layout_;
+  std::size_t blocks_, echoes_;
   LidarPoint* points_;
   std::unique_ptr<Link[]> links_;
 };
@@ -499,15 +520,15 @@ void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/,
   s.normal_pairs = normal_quantile_pairs();
 
   const std::size_t beams = caster.faces().empty() ? 0 : gen.size();  // an empty scene: nothing to hit
-  const std::size_t blocks = (beams + kBlockBeams - 1) / kBlockBeams;
+  const int workers = std::max(1, tbb::this_task_arena::max_concurrency());
+  const BlockLayout layout(beams, static_cast<std::size_t>(workers));
   // Growing from the previous frame's size initialises only the new tail.
   scan.points.resize(beams * s.echoes_per_beam);
   // Blocks are taken in scan order, one at a time, by as many workers as the arena has.
-  BlockChain chain(blocks, scan.points.data(), kBlockBeams * s.echoes_per_beam);
+  BlockChain chain(layout, scan.points.data(), s.echoes_per_beam);
   std::atomic<std::size_t> next_block{0};
-  const int workers = std::max(1, tbb::this_task_arena::max_concurrency());
   tbb::parallel_for(tbb::blocked_range<int>(0, workers, 1), [&](const tbb::blocked_range<int>&) {
-    for (std::size_t b = next_block.fetch_add(1); b < blocks; b = next_block.fetch_add(1)) {
+    for (std::size_t b = next_block.fetch_add(1); b < layout.blocks; b = next_block.fetch_add(1)) {
       struct Context {
         BlockChain* chain;
         std::size_t block;
@@ -519,8 +540,7 @@ void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/,
                                  return reinterpret_cast<unsigned char*>(at);
                                },
                                &context, chain.read_by_place(b)};
-      const std::size_t first = b * kBlockBeams;
-      trace_block(caster, gen, request, s, first, std::min(kBlockBeams, beams - first), placer);
+      trace_block(caster, gen, request, s, layout.first(b), layout.size(b), placer);
       chain.written(b, context.in_place);
     }
   }, tbb::simple_partitioner());

@@ -116,7 +116,7 @@ TEST_F(LidarSimulatorTest, SameSeedSameScanWhateverTheThreadCount) {
 TEST_F(LidarSimulatorTest, BlocksFinishedOutOfOrderStillMakeTheOneThreadScan) {
   for (const bool general : {false, true}) {
     ScanRequest request = vlp16_at_centre(0.02);
-    request.model = *lidar_model_by_name("os1_128");  // 128 blocks of 2048 beams
+    request.model = *lidar_model_by_name("os1_128");  // 120 blocks of 2048 beams, then 32 of 512
     if (general) {
       request.model.physics.dust_rate_per_m = 0.01;
       request.model.physics.max_returns = 2;
