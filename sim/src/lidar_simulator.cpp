@@ -24,14 +24,13 @@ namespace {
 
 using namespace detail;
 
-// One unit of parallel work, and of placement in the scan: four generator blocks, 2048 beams
-// (BlockLayout makes a frame's last ones a quarter of that).
-// Each handoff between threads (taking a block, reading where the one before ends) moves a
-// cache line from the other core, about 230 ns one way on the 2-vCPU machines measured
-// (docs/benchmarks.md), so fewer, larger blocks scale better. A block's arrays take about
-// 140 KB of the worker's stack (TBB's are 4 MB).
+// The unit of parallel work, and of placement in the scan: four generator blocks, 2048 beams, up
+// to sixteen in a large frame (BlockLayout). Each handoff between threads (taking a block,
+// reading where the one before ends) moves a cache line from the other core, about 230 ns one
+// way on the 2-vCPU machines measured (docs/benchmarks.md), so fewer, larger blocks scale better.
+// A block's arrays (BlockCarver) take about 570 KB at 8192 beams, 140 KB at 2048.
 constexpr std::size_t kBlockBeams = 4 * BeamGenerator::kBlock;
-static_assert(kBlockBeams <= kMaxBlockBeams && kBlockBeams % kPacket == 0 &&
+static_assert(kMaxBlockBeams % kBlockBeams == 0 && kBlockBeams % kPacket == 0 &&
               kBlockBeams % BeamGenerator::kBlock == 0);
 constexpr int kMaxSubrays = 16;
 
@@ -106,16 +105,14 @@ int combine_subrays(const ScanSetup& s, const float* range, const int* face, con
 
 // A traced block's hits, kept for the single-echo path's physics (its PacketLanes).
 struct BlockHits {
-  alignas(64) float t[kBlockBeams];
-  alignas(64) float ng_x[kBlockBeams];
-  alignas(64) float ng_y[kBlockBeams];
-  alignas(64) float ng_z[kBlockBeams];
-  alignas(64) float dir_x[kBlockBeams];
-  alignas(64) float dir_y[kBlockBeams];
-  alignas(64) float dir_z[kBlockBeams];
-  alignas(64) unsigned geom[kBlockBeams];
-  alignas(64) unsigned prim[kBlockBeams];
+  float *t, *ng_x, *ng_y, *ng_z, *dir_x, *dir_y, *dir_z;
+  unsigned *geom, *prim;
 };
+
+// The thread's buffer for a block's beams (dx dy dz time, ring) and hits (nine arrays).
+struct BlockArrays {};
+constexpr std::size_t kBlockArrayBytes =
+    13 * BlockCarver::bytes_for(kMaxBlockBeams * 4) + BlockCarver::bytes_for(kMaxBlockBeams * 2);
 
 // Keeps the hits of the packet at beam `at` of the block.
 __attribute__((always_inline)) inline void keep_hits(const RTCRayHit16& rh, BlockHits& hits, int at) {
@@ -187,13 +184,17 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
 
   // The block's beams (sensor frame); a packet reads its lanes in place. Lanes past the block's
   // last beam get a harmless unit direction.
-  alignas(64) float block_dx[kBlockBeams], block_dy[kBlockBeams], block_dz[kBlockBeams], block_tm[kBlockBeams];
-  alignas(64) std::uint16_t block_ring[kBlockBeams];
+  BlockCarver carve(thread_buffer<BlockArrays, kBlockArrayBytes>(), kBlockArrayBytes, beams);
+  float* const block_dx = carve.take<float>();
+  float* const block_dy = carve.take<float>();
+  float* const block_dz = carve.take<float>();
+  float* const block_tm = carve.take<float>();
+  std::uint16_t* const block_ring = carve.take<std::uint16_t>();
   for (std::size_t k = 0; k < beams; k += BeamGenerator::kBlock) {  // the generator's own blocks
     gen.generate(first_beam + k, static_cast<int>(std::min(BeamGenerator::kBlock, beams - k)), block_dx + k,
                  block_dy + k, block_dz + k, block_tm + k, block_ring + k);
   }
-  for (std::size_t k = beams; k < kBlockBeams && k % kPacket != 0; ++k) {
+  for (std::size_t k = beams; k % kPacket != 0; ++k) {
     block_dx[k] = 1, block_dy[k] = 0, block_dz[k] = 0, block_tm[k] = 0, block_ring[k] = 0;
   }
   // The ray fields Embree only reads once per block; tfar, geomID and the rays per packet.
@@ -211,7 +212,9 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
   LidarPoint* write = out;
   // The single-echo path keeps each packet's hits for the block and turns them into points after
   // the block is traced: the packets' physics are independent, so the core overlaps them.
-  BlockHits hits;
+  BlockHits hits{carve.take<float>(), carve.take<float>(),    carve.take<float>(),
+                 carve.take<float>(), carve.take<float>(),    carve.take<float>(),
+                 carve.take<float>(), carve.take<unsigned>(), carve.take<unsigned>()};
   const auto single_echo_points = [&] {
     placer.prefetch();  // the block is traced: its place is asked for within the microsecond
     const PacketLanes block{hits.t,     hits.ng_x, hits.ng_y, hits.ng_z, hits.dir_x, hits.dir_y, hits.dir_z, hits.geom,
@@ -385,22 +388,30 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
   std::memcpy(static_cast<void*>(placer(count)), out, count * sizeof(LidarPoint));
 }
 
-// A frame's blocks, in scan order: kBlockBeams beams each, but the last workers x kBlockBeams
-// beams in generator blocks of 512. The thread that takes the last block keeps the others
-// waiting until it is done; a quarter of the block is a quarter of that wait (VLP-16, 14 blocks a
-// frame: 4.7 % faster on two threads). Every boundary is a multiple of 512, so the beams, and the
-// scan, are the same whatever the workers.
+// A frame's blocks, in scan order.
+// - The bulk in blocks of 2048 beams, or on several workers of 4096 or 8192: the largest that
+//   still leaves every worker 16 of them. A large frame then hands over between threads a quarter
+//   as often (OS1-128 on two threads: 1-2.6 % faster at 8192 than at 2048). One worker hands
+//   nothing over and keeps 2048, whose arrays stay in its L2 (at 8192 it was 2.3 % slower).
+// - The last workers x that many beams in generator blocks of 512. The thread that takes the last
+//   block keeps the others waiting until it is done; a quarter of the block is a quarter of that
+//   wait (VLP-16, 14 blocks a frame: 4.7 % faster on two threads).
+// Every boundary is a multiple of 512, so the beams, and the scan, are the same whatever the
+// layout, and so whatever the workers.
 struct BlockLayout {
   static constexpr std::size_t kTailBlock = BeamGenerator::kBlock;
-  std::size_t beams, big, blocks;
-  BlockLayout(std::size_t beams_in, std::size_t workers) : beams(beams_in) {
-    big = (beams - std::min(beams, workers * kBlockBeams)) / kBlockBeams;
-    blocks = big + (beams - big * kBlockBeams + kTailBlock - 1) / kTailBlock;
+  static constexpr std::size_t kBlocksPerWorker = 16;
+  std::size_t beams, block, head, big, blocks;  // head: the beams in blocks of `block`, `big` of them
+  BlockLayout(std::size_t beams_in, std::size_t workers) : beams(beams_in), block(kBlockBeams) {
+    while (workers > 1 && 2 * block <= kMaxBlockBeams && beams >= 2 * block * kBlocksPerWorker * workers) block *= 2;
+    head = (beams - std::min(beams, workers * block)) / kTailBlock * kTailBlock;
+    big = (head + block - 1) / block;
+    blocks = big + (beams - head + kTailBlock - 1) / kTailBlock;
   }
-  std::size_t first(std::size_t b) const {
-    return b < big ? b * kBlockBeams : big * kBlockBeams + (b - big) * kTailBlock;
+  std::size_t first(std::size_t b) const { return b < big ? b * block : head + (b - big) * kTailBlock; }
+  std::size_t size(std::size_t b) const {
+    return b < big ? std::min(block, head - first(b)) : std::min(kTailBlock, beams - first(b));
   }
-  std::size_t size(std::size_t b) const { return std::min(b < big ? kBlockBeams : kTailBlock, beams - first(b)); }
 };
 
 // Each block's place in the scan: right after the block before it. A block that knows where its

@@ -6,6 +6,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 
 #include "granary/sim/lidar_physics.hpp"
 
@@ -95,8 +97,55 @@ constexpr float kDropoutMarginLimit = 40.0f;
 // random.hpp's kNormalCells, for the file that cannot include it (packet_physics.cpp asserts it).
 constexpr int kQuantileCells = 4096;
 
-// The most beams the casting loop hands over at once (four BeamGenerator blocks, asserted there).
-constexpr int kMaxBlockBeams = 2048;
+// The most beams the casting loop hands over at once (sixteen BeamGenerator blocks, asserted there).
+constexpr int kMaxBlockBeams = 8192;
+
+// A block's scratch arrays, carved one after another out of a buffer of the thread's own (on the
+// heap: at kMaxBlockBeams a block's arrays are too large for a small stack). A block of n beams
+// packs each into n beams' worth, rounded up to a packet and a cache line, so a small block
+// touches as few lines, and L2 sets, as arrays on its stack would.
+class BlockCarver {
+ public:
+  // The carving for a block of `beams` (at most kMaxBlockBeams) out of `buffer`, `bytes` long.
+  BlockCarver(unsigned char* buffer, std::size_t bytes, std::size_t beams)
+      : at_(buffer), end_(buffer + bytes), lanes_((beams + kPacket - 1) / kPacket * kPacket) {}
+  // The next array, 64-byte aligned: one T a beam, readable up to the next multiple of kPacket.
+  template <class T>
+  T* take() {
+    return carve<T>(lanes_);
+  }
+  // The next array of one T a packet.
+  template <class T>
+  T* take_per_packet() {
+    return carve<T>(lanes_ / kPacket);
+  }
+  static constexpr std::size_t bytes_for(std::size_t bytes) { return (bytes + 63) / 64 * 64; }
+
+
+ private:
+  template <class T>
+  T* carve(std::size_t count) {
+    T* array = reinterpret_cast<T*>(at_);
+    at_ += bytes_for(count * sizeof(T));
+    if (at_ > end_) std::abort();  // the buffer's size is wrong: a programming error
+    return array;
+  }
+  unsigned char* at_;
+  unsigned char* end_;
+  std::size_t lanes_;
+};
+
+// The thread's buffer of `kBytes` for Tag's arrays, made on its first block and kept for the next.
+// Tag is a type of one file, so no instantiation is shared between files.
+template <class Tag, std::size_t kBytes>
+unsigned char* thread_buffer() {
+  struct alignas(64) Buffer {
+    unsigned char bytes[kBytes];
+  };
+  thread_local std::unique_ptr<Buffer> buffer;
+  if (!buffer) buffer.reset(new Buffer);  // uninitialised: every array is written before it is read
+  return buffer->bytes;
+}
 
 // A traced block of beams: Embree's lanes (SoA) and the beams' sensor-frame directions, times and
 // rings, every array readable up to the next multiple of kPacket past n.

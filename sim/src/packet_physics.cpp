@@ -17,14 +17,15 @@ namespace {
 
 // What the physics leaves of each beam of a block for its point.
 struct BlockReturns {
-  float range[kMaxBlockBeams];
-  float signal[kMaxBlockBeams];
-  int face[kMaxBlockBeams];
-  int advance[kMaxBlockBeams];  // 1: the beam returns a point
+  float* range;
+  float* signal;
+  int* face;
+  int* advance;  // 1: the beam returns a point
 };
+constexpr std::size_t kReturnsBytes = 4 * BlockCarver::bytes_for(kMaxBlockBeams * 4);
 
 // The physics of one packet of the block, lanes [at, at + 16).
-void packet_physics(const ScanSetup& s, const PacketLanes& block, int at, BlockReturns& out) {
+void packet_physics(const ScanSetup& s, const PacketLanes& block, int at, const BlockReturns& out) {
   const LidarPhysics& p = *s.physics;
   const int n = std::min(kPacket, block.n - at);
   float* range = out.range + at;
@@ -125,7 +126,9 @@ void write_points(const ScanSetup& s, const PacketLanes& block, const BlockRetur
 }  // namespace
 
 void single_echo_points(const ScanSetup& s, const PacketLanes& block, const BlockPlacer& placer) {
-  BlockReturns returns;  // lanes past n: read by the SSE groups, never written out
+  // Lanes past n: read by the SSE groups, never written out.
+  BlockCarver carve(thread_buffer<BlockReturns, kReturnsBytes>(), kReturnsBytes, static_cast<std::size_t>(block.n));
+  const BlockReturns returns{carve.take<float>(), carve.take<float>(), carve.take<int>(), carve.take<int>()};
   for (int at = 0; at < block.n; at += kPacket) packet_physics(s, block, at, returns);
   std::size_t count = 0;
   for (int k = 0; k < block.n; ++k) count += static_cast<std::size_t>(returns.advance[k]);

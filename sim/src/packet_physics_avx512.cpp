@@ -134,6 +134,12 @@ struct PacketState {
   __mmask16 hit, keep, at_risk, advance;
 };
 
+// The thread's buffer for what the stages keep of a block: each beam's signal, reach, range and
+// face record, and each packet's state.
+struct StageArrays {};
+constexpr std::size_t kStageBytes =
+    4 * BlockCarver::bytes_for(kMaxBlockBeams * 4) + BlockCarver::bytes_for(kMaxBlockBeams / kPacket * sizeof(PacketState));
+
 // Stage 1: the face hit, cos(incidence), signal and reach; the lanes in reach and those whose
 // margin puts them at risk of dropout. Keeps the faces' records for stage 3.
 inline PacketState reach(const ScanSetup& s, const PacketLanes& in, int at, float* signal_out, float* r_max_sq_out,
@@ -245,9 +251,12 @@ inline unsigned char* points(const PacketLanes& in, int at, const PacketState& s
 // Stage by stage over the block's packets: each stage's packets are independent of one another,
 // so the core overlaps their gathers and long chains instead of waiting on each in turn.
 void single_echo_points_avx512(const ScanSetup& s, const PacketLanes& block, const BlockPlacer& placer) {
-  alignas(64) float signal[kMaxBlockBeams], r_max_sq[kMaxBlockBeams], range[kMaxBlockBeams];
-  alignas(64) int face_word[kMaxBlockBeams];
-  PacketState state[kMaxBlockBeams / kPacket];
+  BlockCarver carve(thread_buffer<StageArrays, kStageBytes>(), kStageBytes, static_cast<std::size_t>(block.n));
+  float* const signal = carve.take<float>();
+  float* const r_max_sq = carve.take<float>();
+  float* const range = carve.take<float>();
+  int* const face_word = carve.take<int>();
+  PacketState* const state = carve.take_per_packet<PacketState>();
   const int packets = (block.n + kPacket - 1) / kPacket;
   for (int k = 0; k < packets; ++k) {
     const int at = k * kPacket;

@@ -2,6 +2,7 @@
 // towards grazing incidence, divergence sub-rays at edges, dust, thread-count independence.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <cstring>
@@ -216,7 +217,8 @@ TEST(LidarPhysicsTest, SingleEchoFastPathAgreesWithTheGeneralPath) {
 TEST(LidarPhysicsTest, EveryEffectOnOneAndTwoThreadsGiveBitIdenticalClouds) {
   const scenes::Scene room = box_room(12.0);
   const RayCaster caster(room);
-  for (const char* name : {"vlp16", "livox_avia", "livox_mid360"}) {
+  // The OS1-128's frame is large enough for blocks of 8192 beams on two workers; one cuts 2048.
+  for (const char* name : {"vlp16", "livox_avia", "livox_mid360", "os1_128"}) {
     ScanRequest request;
     request.model = *lidar_model_by_name(name);
     auto& p = request.model.physics;
@@ -233,12 +235,14 @@ TEST(LidarPhysicsTest, EveryEffectOnOneAndTwoThreadsGiveBitIdenticalClouds) {
     request.noise_seed = 21;
     Scan one, two;
     {
-      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
-      one = simulate_scan(caster, room, request);
+      // An arena of one: one worker, so the frame is cut into blocks as one thread cuts it.
+      tbb::task_arena one_thread(1);
+      one_thread.execute([&] { one = simulate_scan(caster, room, request); });
     }
     {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-      two = simulate_scan(caster, room, request);
+      tbb::task_arena two_threads(2);
+      two_threads.execute([&] { two = simulate_scan(caster, room, request); });
     }
     ASSERT_GT(one.size(), 10000u) << name;
     expect_identical(one, two);
