@@ -109,10 +109,18 @@ struct BlockHits {
   unsigned *geom, *prim;
 };
 
-// The thread's buffer for a block's beams (dx dy dz time, ring) and hits (nine arrays).
-struct BlockArrays {};
-constexpr std::size_t kBlockArrayBytes =
-    13 * BlockCarver::bytes_for(kMaxBlockBeams * 4) + BlockCarver::bytes_for(kMaxBlockBeams * 2);
+// The thread's buffer for its blocks: their beams (dx dy dz time, ring), hits (nine arrays) and
+// physics. Made on the thread's first block and kept for the next.
+constexpr std::size_t kBlockScratchBytes =
+    13 * BlockCarver::bytes_for(kMaxBlockBeams * 4) + BlockCarver::bytes_for(kMaxBlockBeams * 2) + kPhysicsScratchBytes;
+unsigned char* block_scratch() {
+  struct alignas(64) Buffer {
+    unsigned char bytes[kBlockScratchBytes];
+  };
+  thread_local std::unique_ptr<Buffer> buffer;
+  if (!buffer) buffer.reset(new Buffer);  // uninitialised: every array is written before it is read
+  return buffer->bytes;
+}
 
 // Keeps the hits of the packet at beam `at` of the block.
 __attribute__((always_inline)) inline void keep_hits(const RTCRayHit16& rh, BlockHits& hits, int at) {
@@ -184,7 +192,7 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
 
   // The block's beams (sensor frame); a packet reads its lanes in place. Lanes past the block's
   // last beam get a harmless unit direction.
-  BlockCarver carve(thread_buffer<BlockArrays, kBlockArrayBytes>(), kBlockArrayBytes, beams);
+  BlockCarver carve(block_scratch(), kBlockScratchBytes, beams);
   float* const block_dx = carve.take<float>();
   float* const block_dy = carve.take<float>();
   float* const block_dz = carve.take<float>();
@@ -219,7 +227,7 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
     placer.prefetch();  // the block is traced: its place is asked for within the microsecond
     const PacketLanes block{hits.t,     hits.ng_x, hits.ng_y, hits.ng_z, hits.dir_x, hits.dir_y, hits.dir_z, hits.geom,
                             hits.prim,  block_dx,  block_dy,  block_dz,  block_tm,   block_ring, first_beam,
-                            static_cast<int>(beams)};
+                            static_cast<int>(beams), carve.rest(), carve.rest_bytes()};
     s.packet_points(s, block, placer);
   };
   if (s.single_echo && !moving && !s.jitter) {

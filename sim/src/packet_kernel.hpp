@@ -7,7 +7,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
-#include <memory>
 
 #include "granary/sim/lidar_physics.hpp"
 
@@ -100,10 +99,11 @@ constexpr int kQuantileCells = 4096;
 // The most beams the casting loop hands over at once (sixteen BeamGenerator blocks, asserted there).
 constexpr int kMaxBlockBeams = 8192;
 
-// A block's scratch arrays, carved one after another out of a buffer of the thread's own (on the
-// heap: at kMaxBlockBeams a block's arrays are too large for a small stack). A block of n beams
-// packs each into n beams' worth, rounded up to a packet and a cache line, so a small block
-// touches as few lines, and L2 sets, as arrays on its stack would.
+// A block's scratch arrays, carved one after another out of one buffer of the thread's own (on
+// the heap: at kMaxBlockBeams a block's arrays are too large for a small stack): first the
+// block's beams and hits, then what its physics keeps. A block of n beams packs each array into
+// n beams' worth, rounded up to a packet and a cache line, so a small block touches as few
+// lines, and L2 sets, as arrays on its stack would.
 class BlockCarver {
  public:
   // The carving for a block of `beams` (at most kMaxBlockBeams) out of `buffer`, `bytes` long.
@@ -119,6 +119,9 @@ class BlockCarver {
   T* take_per_packet() {
     return carve<T>(lanes_ / kPacket);
   }
+  // What is left of the buffer, for the physics' own carving.
+  unsigned char* rest() const { return at_; }
+  std::size_t rest_bytes() const { return static_cast<std::size_t>(end_ - at_); }
   static constexpr std::size_t bytes_for(std::size_t bytes) { return (bytes + 63) / 64 * 64; }
 
 
@@ -135,17 +138,11 @@ class BlockCarver {
   std::size_t lanes_;
 };
 
-// The thread's buffer of `kBytes` for Tag's arrays, made on its first block and kept for the next.
-// Tag is a type of one file, so no instantiation is shared between files.
-template <class Tag, std::size_t kBytes>
-unsigned char* thread_buffer() {
-  struct alignas(64) Buffer {
-    unsigned char bytes[kBytes];
-  };
-  thread_local std::unique_ptr<Buffer> buffer;
-  if (!buffer) buffer.reset(new Buffer);  // uninitialised: every array is written before it is read
-  return buffer->bytes;
-}
+// The room a block's physics carves after its beams and hits: four 4-byte arrays a beam (the
+// AVX-512 stages' signal, reach, range and face record; the portable path's range, signal, face,
+// advance) and eight bytes a packet.
+constexpr std::size_t kPhysicsScratchBytes =
+    4 * BlockCarver::bytes_for(kMaxBlockBeams * 4) + BlockCarver::bytes_for(kMaxBlockBeams / kPacket * 8);
 
 // A traced block of beams: Embree's lanes (SoA) and the beams' sensor-frame directions, times and
 // rings, every array readable up to the next multiple of kPacket past n.
@@ -167,6 +164,8 @@ struct PacketLanes {
   const std::uint16_t* ring;
   std::size_t first;  // the block's first beam index in the scan
   int n;              // beams, at most kMaxBlockBeams
+  unsigned char* scratch;     // room for the physics' own arrays (BlockCarver), kPhysicsScratchBytes
+  std::size_t scratch_bytes;  // at n = kMaxBlockBeams
 };
 
 // Embree's RTC_INVALID_GEOMETRY_ID (packet_physics.cpp asserts it): a lane that hit nothing.

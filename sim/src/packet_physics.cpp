@@ -22,7 +22,6 @@ struct BlockReturns {
   int* face;
   int* advance;  // 1: the beam returns a point
 };
-constexpr std::size_t kReturnsBytes = 4 * BlockCarver::bytes_for(kMaxBlockBeams * 4);
 
 // The physics of one packet of the block, lanes [at, at + 16).
 void packet_physics(const ScanSetup& s, const PacketLanes& block, int at, const BlockReturns& out) {
@@ -127,7 +126,7 @@ void write_points(const ScanSetup& s, const PacketLanes& block, const BlockRetur
 
 void single_echo_points(const ScanSetup& s, const PacketLanes& block, const BlockPlacer& placer) {
   // Lanes past n: read by the SSE groups, never written out.
-  BlockCarver carve(thread_buffer<BlockReturns, kReturnsBytes>(), kReturnsBytes, static_cast<std::size_t>(block.n));
+  BlockCarver carve(block.scratch, block.scratch_bytes, static_cast<std::size_t>(block.n));
   const BlockReturns returns{carve.take<float>(), carve.take<float>(), carve.take<int>(), carve.take<int>()};
   for (int at = 0; at < block.n; at += kPacket) packet_physics(s, block, at, returns);
   std::size_t count = 0;

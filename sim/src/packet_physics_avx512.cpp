@@ -134,11 +134,7 @@ struct PacketState {
   __mmask16 hit, keep, at_risk, advance;
 };
 
-// The thread's buffer for what the stages keep of a block: each beam's signal, reach, range and
-// face record, and each packet's state.
-struct StageArrays {};
-constexpr std::size_t kStageBytes =
-    4 * BlockCarver::bytes_for(kMaxBlockBeams * 4) + BlockCarver::bytes_for(kMaxBlockBeams / kPacket * sizeof(PacketState));
+static_assert(sizeof(PacketState) <= 8);  // kPhysicsScratchBytes' eight bytes a packet
 
 // Stage 1: the face hit, cos(incidence), signal and reach; the lanes in reach and those whose
 // margin puts them at risk of dropout. Keeps the faces' records for stage 3.
@@ -251,7 +247,8 @@ inline unsigned char* points(const PacketLanes& in, int at, const PacketState& s
 // Stage by stage over the block's packets: each stage's packets are independent of one another,
 // so the core overlaps their gathers and long chains instead of waiting on each in turn.
 void single_echo_points_avx512(const ScanSetup& s, const PacketLanes& block, const BlockPlacer& placer) {
-  BlockCarver carve(thread_buffer<StageArrays, kStageBytes>(), kStageBytes, static_cast<std::size_t>(block.n));
+  // What the stages keep: each beam's signal, reach, range and face record; each packet's state.
+  BlockCarver carve(block.scratch, block.scratch_bytes, static_cast<std::size_t>(block.n));
   float* const signal = carve.take<float>();
   float* const r_max_sq = carve.take<float>();
   float* const range = carve.take<float>();
