@@ -399,8 +399,9 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
 // A frame's blocks, in scan order.
 // - The bulk in blocks of 2048 beams, or on several workers of 4096 or 8192: the largest that
 //   still leaves every worker 16 of them. A large frame then hands over between threads a quarter
-//   as often (OS1-128 on two threads: 1-2.6 % faster at 8192 than at 2048). One worker hands
-//   nothing over and keeps 2048, whose arrays stay in its L2 (at 8192 it was 2.3 % slower).
+//   as often (OS1-128 on two threads: 0.4-2.6 % faster at 8192 than at 2048). One worker hands
+//   nothing over and keeps 2048, a quarter of the arrays in its L2 (at 8192 it was no faster,
+//   in one run 2.3 % slower).
 // - The last workers x that many beams in generator blocks of 512. The thread that takes the last
 //   block keeps the others waiting until it is done; a quarter of the block is a quarter of that
 //   wait (VLP-16, 14 blocks a frame: 4.7 % faster on two threads).

@@ -124,7 +124,6 @@ class BlockCarver {
   std::size_t rest_bytes() const { return static_cast<std::size_t>(end_ - at_); }
   static constexpr std::size_t bytes_for(std::size_t bytes) { return (bytes + 63) / 64 * 64; }
 
-
  private:
   template <class T>
   T* carve(std::size_t count) {
@@ -164,8 +163,8 @@ struct PacketLanes {
   const std::uint16_t* ring;
   std::size_t first;  // the block's first beam index in the scan
   int n;              // beams, at most kMaxBlockBeams
-  unsigned char* scratch;     // room for the physics' own arrays (BlockCarver), kPhysicsScratchBytes
-  std::size_t scratch_bytes;  // at n = kMaxBlockBeams
+  unsigned char* scratch;     // room for the physics' own arrays (BlockCarver), at least
+  std::size_t scratch_bytes;  // kPhysicsScratchBytes long
 };
 
 // Embree's RTC_INVALID_GEOMETRY_ID (packet_physics.cpp asserts it): a lane that hit nothing.
