@@ -24,6 +24,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search filters featur
 
 enable_testing()
 
+add_subdirectory(core)
 add_subdirectory(scenes)
 add_subdirectory(sim)
 add_subdirectory(registration)

@@ -11,9 +11,10 @@
 #include <vector>
 
 #include "command.hpp"
+#include "granary/core/cloud_file.hpp"
 #include "granary/eval/cloud_registration.hpp"
 #include "granary/eval/cloud_evaluation.hpp"
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/report.hpp"
 #include "granary/eval/top_view.hpp"
 
@@ -42,10 +43,10 @@ int evaluate(const EvaluateOptions& o) {
     const eval::CloudInput input = eval::parse_cloud_argument(arg);
     for (const auto& c : clouds) {
       if (c.name == input.name) {
-        throw eval::ConfigError("--cloud", 0, "", "expected each sensor name once, got '" + input.name + "' twice");
+        throw core::ConfigError("--cloud", 0, "", "expected each sensor name once, got '" + input.name + "' twice");
       }
     }
-    clouds.push_back({input.name, eval::load_cloud(input.path)});
+    clouds.push_back({input.name, core::load_cloud(input.path)});
   }
   const auto est = extrinsics_map(o.extrinsics);
   const std::string reference = o.reference.empty() ? clouds.front().name : o.reference;
@@ -53,16 +54,16 @@ int evaluate(const EvaluateOptions& o) {
   for (const auto& c : clouds) {
     reference_found |= c.name == reference;
     if (!est.count(c.name))
-      throw eval::ConfigError(o.extrinsics, 0, "sensors." + c.name, "expected an entry for cloud '" + c.name + "'");
+      throw core::ConfigError(o.extrinsics, 0, "sensors." + c.name, "expected an entry for cloud '" + c.name + "'");
   }
   if (!reference_found)
-    throw eval::ConfigError("--reference", 0, "", "expected the name of a --cloud, got '" + reference + "'");
+    throw core::ConfigError("--reference", 0, "", "expected the name of a --cloud, got '" + reference + "'");
   std::map<std::string, Eigen::Isometry3d> gt;
   if (!o.truth.empty()) {
     gt = extrinsics_map(o.truth);
     for (const auto& c : clouds) {
       if (!gt.count(c.name))
-        throw eval::ConfigError(o.truth, 0, "sensors." + c.name, "expected an entry for cloud '" + c.name + "'");
+        throw core::ConfigError(o.truth, 0, "sensors." + c.name, "expected an entry for cloud '" + c.name + "'");
     }
   }
 

@@ -8,11 +8,11 @@
 
 #include "command.hpp"
 #include "granary/eval/cloud_registration.hpp"
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/extrinsics.hpp"
 #include "granary/eval/pipeline_config.hpp"
-#include "granary/sim/motion.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/motion.hpp"
+#include "granary/core/pose.hpp"
 
 namespace granary::apps {
 namespace {
@@ -33,16 +33,16 @@ int run(const RegisterOptions& options) {
   if (!options.init.empty()) initial = eval::read_extrinsics_yaml(options.init);
   const eval::PipelineConfig config =
       options.config.empty() ? eval::default_pipeline_config() : eval::load_pipeline_config(options.config);
-  sim::BaseMotion motion;
+  core::BaseMotion motion;
   if (!options.velocity_mps.empty()) {
     if (options.velocity_mps.size() != 3) {
-      throw eval::ConfigError("--velocity-mps", 0, "", "expected three numbers VX,VY,VZ (m/s, base frame)");
+      throw core::ConfigError("--velocity-mps", 0, "", "expected three numbers VX,VY,VZ (m/s, base frame)");
     }
     motion.velocity_mps = Eigen::Vector3d(options.velocity_mps[0], options.velocity_mps[1], options.velocity_mps[2]);
   }
-  if (!motion.velocity_mps.allFinite()) throw eval::ConfigError("--velocity-mps", 0, "", "expected finite numbers");
-  if (!std::isfinite(options.yaw_rate_deg_s)) throw eval::ConfigError("--yaw-rate-deg-s", 0, "", "expected a finite number");
-  motion.yaw_rate_radps = sim::deg_to_rad(options.yaw_rate_deg_s);
+  if (!motion.velocity_mps.allFinite()) throw core::ConfigError("--velocity-mps", 0, "", "expected finite numbers");
+  if (!std::isfinite(options.yaw_rate_deg_s)) throw core::ConfigError("--yaw-rate-deg-s", 0, "", "expected a finite number");
+  motion.yaw_rate_radps = core::deg_to_rad(options.yaw_rate_deg_s);
   const eval::CloudRegistrationOutcome outcome =
       eval::register_clouds(clouds, initial, options.init, config, {}, motion);
   eval::write_cloud_outputs(outcome, options.out);

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "command.hpp"
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/scene_yaml.hpp"
 #include "granary/scenes/mesh_file.hpp"
 #include "granary/scenes/scene_spec.hpp"
@@ -30,16 +30,16 @@ scenes::SceneSpec spec_of(const SceneOptions& o) {
   scenes::SceneSpec spec = eval::scene_spec_from_argument(o.scene);
   const bool mesh = spec.kind == scenes::SceneSpec::Kind::kMeshFile;
   if (!mesh && (!o.labels.empty() || o.unit != "m" || o.up_axis != "z")) {
-    throw eval::ConfigError(o.scene, 0, "", "expected --labels, --unit and --up-axis only with a mesh file");
+    throw core::ConfigError(o.scene, 0, "", "expected --labels, --unit and --up-axis only with a mesh file");
   }
   if (mesh) {
     spec.mesh.labels_path = o.labels;
     spec.mesh.unit_scale_m = eval::metres_per_unit(o.unit);
     if (spec.mesh.unit_scale_m == 0.0) {
-      throw eval::ConfigError("--unit", 0, "", "expected one of m, dm, cm, mm, in, ft, got '" + o.unit + "'");
+      throw core::ConfigError("--unit", 0, "", "expected one of m, dm, cm, mm, in, ft, got '" + o.unit + "'");
     }
     if (o.up_axis != "z" && o.up_axis != "y") {
-      throw eval::ConfigError("--up-axis", 0, "", "expected z or y, got '" + o.up_axis + "'");
+      throw core::ConfigError("--up-axis", 0, "", "expected z or y, got '" + o.up_axis + "'");
     }
     spec.mesh.up_axis = o.up_axis == "y" ? scenes::UpAxis::kY : scenes::UpAxis::kZ;
   }
@@ -106,14 +106,14 @@ int render(const SceneOptions& o) {
   if (o.view == "top") settings.view = sim::View::kTop;
   else if (o.view == "side") settings.view = sim::View::kSide;
   else if (o.view == "iso") settings.view = sim::View::kIso;
-  else throw eval::ConfigError("--view", 0, "", "expected top, side or iso, got '" + o.view + "'");
+  else throw core::ConfigError("--view", 0, "", "expected top, side or iso, got '" + o.view + "'");
   if (o.width_px < 16 || o.width_px > 8192 || o.height_px < 16 || o.height_px > 8192) {
-    throw eval::ConfigError("--size", 0, "", "expected a width and height in [16, 8192] pixels");
+    throw core::ConfigError("--size", 0, "", "expected a width and height in [16, 8192] pixels");
   }
   settings.width_px = o.width_px;
   settings.height_px = o.height_px;
   const scenes::Scene scene = build(o);
-  sim::write_png(sim::render_scene(scene, settings), o.out);
+  core::write_png(o.out, sim::render_scene(scene, settings));
   std::cout << "wrote " << o.out << " (" << o.width_px << " x " << o.height_px << ", " << o.view << " view)\n";
   return kExitOk;
 }

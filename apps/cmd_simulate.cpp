@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "granary/core/cloud_file.hpp"
 #include "granary/eval/experiment.hpp"
 #include "granary/eval/report.hpp"
 #include "granary/scenes/scene_spec.hpp"
@@ -42,7 +43,7 @@ int simulate(const SimulateOptions& options) {
   eval::Extrinsics gt;
   eval::Extrinsics init;
   for (const auto& s : sensors) {
-    sim::write_scan_pcd((fs::path(options.out) / "clouds" / (s.mount.name + ".pcd")).string(), s.scan);
+    core::write_scan_pcd((fs::path(options.out) / "clouds" / (s.mount.name + ".pcd")).string(), s.scan);
     std::cout << s.mount.name << ": " << s.scan.size() << " points\n";
     gt.sensors.push_back({s.mount.name, s.mount.T_base_sensor});
     init.sensors.push_back({s.mount.name, s.T_base_sensor_init});

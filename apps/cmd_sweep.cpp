@@ -9,7 +9,7 @@
 #include <pcl/console/print.h>
 
 #include "command.hpp"
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/results_store.hpp"
 #include "granary/eval/sweep.hpp"
 #include "granary/eval/sweep_summary.hpp"
@@ -42,7 +42,7 @@ int run_sweep(const SweepArgs& a) {
     options.shard_count = std::stoi(a.shard.substr(slash + 1), &used);
     if (used != a.shard.size() - slash - 1) throw std::invalid_argument("trailing");
   } catch (const std::exception&) {
-    throw eval::ConfigError("--shard", 0, "", "expected I/N, got '" + a.shard + "'");
+    throw core::ConfigError("--shard", 0, "", "expected I/N, got '" + a.shard + "'");
   }
   const eval::SweepSpec spec = eval::load_sweep_spec(a.spec);
   // A registration that fails is a stored result; PCL's own complaints would bury the progress.
@@ -61,7 +61,7 @@ struct MergeArgs {
 int run_merge(const MergeArgs& a) {
   for (const auto& d : a.dirs) {
     if (!fs::is_regular_file(fs::path(d) / "results.sqlite")) {
-      throw eval::ConfigError((fs::path(d) / "results.sqlite").string(), 0, "", "no results store here");
+      throw core::ConfigError((fs::path(d) / "results.sqlite").string(), 0, "", "no results store here");
     }
   }
   fs::create_directories(a.out);

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "command.hpp"
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/registration/pipeline.hpp"
 #include "granary/scenes/mesh_file.hpp"
 
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
     for (const Command& command : commands) {
       if (command.parser->parsed()) return command.run();
     }
-  } catch (const granary::eval::ConfigError& e) {
+  } catch (const granary::core::ConfigError& e) {
     std::cerr << "granary: " << e.what() << "\n";
     return kExitInvalidInput;
   } catch (const granary::scenes::SceneFileError& e) {

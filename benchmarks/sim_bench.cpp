@@ -67,7 +67,7 @@ Rays rays_for(const sim::ScanRequest& request) {
 
 void simulate_frames(benchmark::State& state, const sim::ScanRequest& request) {
   const std::size_t rays = sim::BeamGenerator(request.model, request.window).size();
-  sim::Scan scan;  // reused frame to frame, as a sensor stream would
+  core::Scan scan;  // reused frame to frame, as a sensor stream would
   for (auto _ : state) {
     sim::simulate_scan_into(fixture().caster, fixture().scene, request, scan);
     benchmark::DoNotOptimize(scan.points.data());

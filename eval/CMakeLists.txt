@@ -12,7 +12,6 @@ add_library(granary_eval
   src/map_quality.cpp
   src/cloud_evaluation.cpp
   src/cloud_report.cpp
-  src/png_image.cpp
   src/top_view.cpp
   src/report_markdown.cpp
   src/experiment_yaml.cpp
@@ -29,7 +28,6 @@ add_library(granary_eval
   src/regression_check.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_experiment.cpp)
 target_include_directories(granary_eval PUBLIC include PRIVATE src)
-find_package(PNG REQUIRED)
 target_link_libraries(granary_eval PUBLIC granary_registration granary_sim granary_scenes
-  yaml-cpp nlohmann_json::nlohmann_json SQLite::SQLite3 TBB::tbb PRIVATE PNG::PNG)
+  yaml-cpp nlohmann_json::nlohmann_json SQLite::SQLite3 TBB::tbb)
 granary_target_options(granary_eval)

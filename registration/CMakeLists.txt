@@ -11,5 +11,5 @@ add_library(granary_registration
   src/pipeline.cpp)
 target_include_directories(granary_registration PUBLIC include)
 target_include_directories(granary_registration SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
-target_link_libraries(granary_registration PUBLIC granary_sim Eigen3::Eigen ${PCL_LIBRARIES})
+target_link_libraries(granary_registration PUBLIC granary_core Eigen3::Eigen ${PCL_LIBRARIES})
 granary_target_options(granary_registration)

@@ -19,6 +19,5 @@ add_library(granary_scenes
   src/scene_spec.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/presets.cpp)
 target_include_directories(granary_scenes PUBLIC include)
-target_link_libraries(granary_scenes PUBLIC Eigen3::Eigen OpenMeshCore)
-target_compile_definitions(granary_scenes PUBLIC _USE_MATH_DEFINES)
+target_link_libraries(granary_scenes PUBLIC granary_core Eigen3::Eigen OpenMeshCore)
 granary_target_options(granary_scenes)

@@ -1,10 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test binary per layer; ctest sees every test case (gtest_discover_tests).
-function(granary_test_binary name)
+# One test binary per layer, linking that layer's library alone (and so the layers below it);
+# ctest sees every test case (gtest_discover_tests).
+function(granary_test_binary name layer)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE granary_eval GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${layer} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     GRANARY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GRANARY_BINARY="$<TARGET_FILE:granary>")
@@ -12,14 +13,19 @@ function(granary_test_binary name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-granary_test_binary(scenes_tests
+granary_test_binary(core_tests granary_core
+  core/pose_test.cpp
+  core/config_reader_test.cpp
+  core/file_name_test.cpp
+  core/png_image_test.cpp
+  core/cloud_file_test.cpp)
+granary_test_binary(scenes_tests granary_scenes
   scenes/scene_test.cpp
   scenes/warehouse_test.cpp
   scenes/grain_surface_test.cpp
   scenes/silo_test.cpp
   scenes/mesh_file_test.cpp)
-granary_test_binary(sim_tests
-  sim/pose_test.cpp
+granary_test_binary(sim_tests granary_sim
   sim/embree_scene_test.cpp
   sim/lidar_model_test.cpp
   sim/lidar_simulator_test.cpp
@@ -29,11 +35,11 @@ granary_test_binary(sim_tests
   sim/random_test.cpp
   sim/rig_test.cpp
   sim/render_test.cpp)
-granary_test_binary(registration_tests
+granary_test_binary(registration_tests granary_registration
   registration/method_test.cpp
   registration/pipeline_test.cpp
   registration/topology_test.cpp)
-granary_test_binary(eval_tests
+granary_test_binary(eval_tests granary_eval
   eval/pose_error_test.cpp
   eval/point_to_plane_test.cpp
   eval/accuracy_bound_test.cpp
@@ -48,7 +54,7 @@ granary_test_binary(eval_tests
   eval/method_ordering_test.cpp
   eval/motion_experiment_test.cpp
   eval/overlap_test.cpp)
-granary_test_binary(apps_tests
+granary_test_binary(apps_tests granary_eval
   apps/cli_test.cpp
   apps/cli_scene_test.cpp
   apps/register_cli_test.cpp

@@ -1,24 +1,18 @@
 #include "granary/eval/cloud_registration.hpp"
 
-#include <pcl/conversions.h>
-#include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
-#include <limits>
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <map>
-#include <fstream>
 #include <sstream>
 
-#include "granary/eval/config_error.hpp"
+#include "granary/core/cloud_file.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/report.hpp"
 #include "granary/eval/top_view.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 #include "report_text.hpp"
 
 namespace granary::eval {
@@ -29,133 +23,12 @@ namespace fs = std::filesystem;
 using detail::number_or_null;
 using detail::padded;
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
-
-// PCL's readers trust the header (a garbage .pcd can crash PCDReader), so check it first: a PCD
-// header names FIELDS including x, y, z and ends with a DATA line; a PLY file starts with "ply".
-void check_header(const std::string& path, const std::string& ext) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (ext == ".ply") {
-    std::getline(in, line);
-    if (line.rfind("ply", 0) != 0) throw ConfigError(path, 1, "", "expected a PLY file (first line 'ply')");
-    return;
-  }
-  bool xyz = false;
-  for (int n = 1; n <= 64 && std::getline(in, line); ++n) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream words(line);
-    std::string key;
-    words >> key;
-    if (key == "FIELDS") {
-      std::string f;
-      int found = 0;
-      while (words >> f) found += (f == "x" || f == "y" || f == "z");
-      xyz = found == 3;
-    } else if (key == "DATA") {
-      if (!xyz) throw ConfigError(path, n, "FIELDS", "expected fields x, y and z");
-      return;
-    } else if (key != "VERSION" && key != "SIZE" && key != "TYPE" && key != "COUNT" && key != "WIDTH" &&
-               key != "HEIGHT" && key != "VIEWPOINT" && key != "POINTS") {
-      throw ConfigError(path, n, "", "expected a PCD header line, got '" + line.substr(0, 40) + "'");
-    }
-  }
-  throw ConfigError(path, 0, "", "expected a PCD header ending with a DATA line");
-}
-
-// One field of one point of a PCLPointCloud2 row, as a double.
-double field_value(const std::uint8_t* row, const pcl::PCLPointField& f) {
-  const std::uint8_t* at = row + f.offset;
-  auto read = [at](auto v) {
-    std::memcpy(&v, at, sizeof v);
-    return static_cast<double>(v);
-  };
-  switch (f.datatype) {
-    case pcl::PCLPointField::INT8: return read(std::int8_t{});
-    case pcl::PCLPointField::UINT8: return read(std::uint8_t{});
-    case pcl::PCLPointField::INT16: return read(std::int16_t{});
-    case pcl::PCLPointField::UINT16: return read(std::uint16_t{});
-    case pcl::PCLPointField::INT32: return read(std::int32_t{});
-    case pcl::PCLPointField::UINT32: return read(std::uint32_t{});
-    case pcl::PCLPointField::FLOAT32: return read(float{});
-    case pcl::PCLPointField::FLOAT64: return read(double{});
-    default: return std::numeric_limits<double>::quiet_NaN();
-  }
-}
-
 }  // namespace
-
-namespace {
-
-// The file as PCL's generic cloud, after the checks that keep PCL's readers from crashing.
-pcl::PCLPointCloud2 read_cloud_file(const std::string& path) {
-  if (!fs::is_regular_file(path)) throw ConfigError(path, 0, "", "cannot open the cloud file");
-  const std::string ext = lower_extension(path);
-  if (ext != ".pcd" && ext != ".ply") throw ConfigError(path, 0, "", "expected a .pcd or .ply cloud, got '" + ext + "'");
-  check_header(path, ext);
-  pcl::PCLPointCloud2 raw;
-  const int status = ext == ".pcd" ? pcl::PCDReader().read(path, raw) : pcl::PLYReader().read(path, raw);
-  if (status < 0) throw ConfigError(path, 0, "", "cannot read the cloud (malformed " + ext.substr(1) + " file?)");
-  return raw;
-}
-
-}  // namespace
-
-sim::Scan load_timed_scan(const std::string& path) {
-  const pcl::PCLPointCloud2 raw = read_cloud_file(path);
-  const pcl::PCLPointField* x = nullptr;
-  const pcl::PCLPointField* y = nullptr;
-  const pcl::PCLPointField* z = nullptr;
-  const pcl::PCLPointField* time = nullptr;
-  double time_scale = 1.0;
-  for (const auto& f : raw.fields) {
-    if (f.name == "x") x = &f;
-    if (f.name == "y") y = &f;
-    if (f.name == "z") z = &f;
-    if (f.name == "time") time = &f, time_scale = 1.0;
-    if (f.name == "t" && time == nullptr) time = &f, time_scale = 1e-9;
-  }
-  if (!x || !y || !z) throw ConfigError(path, 0, "", "expected fields x, y and z");
-  if (!time) {
-    throw ConfigError(path, 0, "", "expected a per-point time field to deskew ('time' in s or 't' in ns)");
-  }
-  sim::Scan scan;
-  const std::size_t n = static_cast<std::size_t>(raw.width) * raw.height;
-  scan.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t* row = raw.data.data() + i * raw.point_step;
-    sim::LidarPoint p;
-    p.x = static_cast<float>(field_value(row, *x));
-    p.y = static_cast<float>(field_value(row, *y));
-    p.z = static_cast<float>(field_value(row, *z));
-    p.time = static_cast<float>(time_scale * field_value(row, *time));
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.time)) scan.push_back(p);
-  }
-  if (scan.empty()) throw ConfigError(path, 0, "", "expected points with finite x, y, z and time; the cloud has none");
-  return scan;
-}
-
-registration::Cloud::Ptr load_cloud(const std::string& path) {
-  registration::Cloud raw;
-  pcl::fromPCLPointCloud2(read_cloud_file(path), raw);
-  auto cloud = pcl::make_shared<registration::Cloud>();
-  cloud->reserve(raw.size());
-  for (const auto& p : raw) {
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) cloud->push_back(p);
-  }
-  if (cloud->empty()) throw ConfigError(path, 0, "", "expected points with finite x, y, z; the cloud has none");
-  return cloud;
-}
 
 CloudInput parse_cloud_argument(const std::string& arg) {
   const auto eq = arg.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size()) {
-    throw ConfigError("--cloud", 0, "", "expected NAME=FILE.pcd|ply, got '" + arg + "'");
+    throw core::ConfigError("--cloud", 0, "", "expected NAME=FILE.pcd|ply, got '" + arg + "'");
   }
   return {arg.substr(0, eq), arg.substr(eq + 1)};
 }
@@ -169,10 +42,10 @@ const registration::SensorCloud& CloudRegistrationOutcome::sensor(const std::str
 
 CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, const std::optional<Extrinsics>& initial,
                                          const std::string& initial_source, const PipelineConfig& config,
-                                         const PointToPlaneSettings& evaluation, const sim::BaseMotion& motion) {
-  if (clouds.size() < 2) throw ConfigError("--cloud", 0, "", "expected at least two clouds NAME=FILE");
+                                         const PointToPlaneSettings& evaluation, const core::BaseMotion& motion) {
+  if (clouds.size() < 2) throw core::ConfigError("--cloud", 0, "", "expected at least two clouds NAME=FILE");
   if (!initial && clouds.size() != 2) {
-    throw ConfigError("--init", 0, "", "expected coarse extrinsics for more than two clouds (only a pair may start at identity)");
+    throw core::ConfigError("--init", 0, "", "expected coarse extrinsics for more than two clouds (only a pair may start at identity)");
   }
   CloudRegistrationOutcome out;
   out.config = config;
@@ -180,19 +53,19 @@ CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, 
   out.initial.base_frame = initial ? initial->base_frame : clouds.front().name;
   for (const auto& c : clouds) {
     for (const auto& s : out.sensors) {
-      if (s.name == c.name) throw ConfigError("--cloud", 0, "", "expected unique sensor names, got '" + c.name + "' twice");
+      if (s.name == c.name) throw core::ConfigError("--cloud", 0, "", "expected unique sensor names, got '" + c.name + "' twice");
     }
     Eigen::Isometry3d T_base_sensor = Eigen::Isometry3d::Identity();
     if (initial) {
       const NamedExtrinsic* e = initial->find(c.name);
-      if (e == nullptr) throw ConfigError(initial_source, 0, "sensors." + c.name, "expected the extrinsic of cloud '" + c.name + "'");
+      if (e == nullptr) throw core::ConfigError(initial_source, 0, "sensors." + c.name, "expected the extrinsic of cloud '" + c.name + "'");
       T_base_sensor = e->T_base_sensor;
     }
     registration::Cloud::Ptr cloud;
     if (!motion.moving()) {
-      cloud = load_cloud(c.path);
+      cloud = core::load_cloud(c.path);
     } else {  // as a LiDAR odometry front end would: every point at the scan's start
-      const sim::Scan deskewed = sim::deskew(load_timed_scan(c.path), motion, T_base_sensor);
+      const core::Scan deskewed = core::deskew(core::load_timed_scan(c.path), motion, T_base_sensor);
       cloud = pcl::make_shared<registration::Cloud>();
       cloud->reserve(deskewed.size());
       for (const auto& p : deskewed) cloud->push_back(registration::Point(p.x, p.y, p.z));
@@ -204,13 +77,13 @@ CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, 
   for (const auto& s : out.sensors) names.push_back(s.name);
   for (const auto& [name, box] : config.settings.crop_boxes_base) {
     if (std::find(names.begin(), names.end(), name) == names.end()) {
-      throw ConfigError(config.source, 0, "crop_boxes", "expected boxes keyed by the clouds' names, got '" + name + "'");
+      throw core::ConfigError(config.source, 0, "crop_boxes", "expected boxes keyed by the clouds' names, got '" + name + "'");
     }
   }
   const std::string& ref = config.settings.reference;
   if (ref != registration::kReferenceAuto && ref != registration::kReferenceByDensity &&
       std::find(names.begin(), names.end(), ref) == names.end()) {
-    throw ConfigError(config.source, 0, "reference", "expected auto, by-density or one of the clouds' names, got '" + ref + "'");
+    throw core::ConfigError(config.source, 0, "reference", "expected auto, by-density or one of the clouds' names, got '" + ref + "'");
   }
 
   out.star = registration::register_star(out.sensors, config.settings);
@@ -248,7 +121,7 @@ nlohmann::json cloud_report_json(const CloudRegistrationOutcome& o) {
   j["deskew"] = nlohmann::json();  // null: the scans were registered as given
   if (o.motion.moving()) {
     const Eigen::Vector3d& v = o.motion.velocity_mps;
-    j["deskew"] = {{"velocity_mps", {v.x(), v.y(), v.z()}}, {"yaw_rate_deg_s", sim::rad_to_deg(o.motion.yaw_rate_radps)}};
+    j["deskew"] = {{"velocity_mps", {v.x(), v.y(), v.z()}}, {"yaw_rate_deg_s", core::rad_to_deg(o.motion.yaw_rate_radps)}};
   }
   j["base_frame"] = o.initial.base_frame;
   j["sensors"] = nlohmann::json::array();

@@ -5,7 +5,7 @@
 
 #include "granary/eval/cloud_evaluation.hpp"
 #include "granary/eval/report.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 #include "report_text.hpp"
 
 namespace granary::eval {
@@ -86,7 +86,7 @@ std::string cloud_evaluation_markdown(const CloudEvaluation& e, const std::strin
       std::string label = p.label;
       if (!label.empty()) label[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(label[0])));
       out << "| " << s.sensor << " -> " << s.target << " | Plane " << ++index << " (" << label << ") | "
-          << num(sim::rad_to_deg(p.normal_angle_rad), 5) << " | " << num(p.source_to_target_distance_m, 4) << " |\n";
+          << num(core::rad_to_deg(p.normal_angle_rad), 5) << " | " << num(p.source_to_target_distance_m, 4) << " |\n";
     }
   }
   out << "\n## Map quality of the merged cloud\n\n| Extrinsics | Mean Map Entropy | Mean Plane Variance (m²) | Map "

@@ -9,13 +9,13 @@
 #include "granary/scenes/scene_spec.hpp"
 #include "granary/sim/embree_scene.hpp"
 #include "granary/sim/lidar_simulator.hpp"
-#include "granary/sim/motion.hpp"
+#include "granary/core/motion.hpp"
 #include "granary/sim/random.hpp"
 
 namespace granary::eval {
 namespace {
 
-registration::Cloud::Ptr xyz_of(const sim::Scan& scan) {
+registration::Cloud::Ptr xyz_of(const core::Scan& scan) {
   auto cloud = pcl::make_shared<registration::Cloud>();
   cloud->reserve(scan.size());
   for (const auto& p : scan) cloud->push_back(registration::Point(p.x, p.y, p.z));
@@ -45,7 +45,7 @@ struct EvalCloud {
   std::vector<std::string> labels;
 };
 
-EvalCloud eval_cloud(const sim::Scan& scan, const Eigen::Isometry3d& T_frame_sensor, const std::vector<int>& kept,
+EvalCloud eval_cloud(const core::Scan& scan, const Eigen::Isometry3d& T_frame_sensor, const std::vector<int>& kept,
                      double leaf_m) {
   std::vector<Eigen::Vector3d> moved;
   moved.reserve(kept.size());
@@ -140,7 +140,7 @@ std::vector<SimulatedSensor> simulate_sensors(const ExperimentConfig& config, co
     request.T_world_sensor = config.T_world_base * mount.T_base_sensor;
     request.T_base_sensor = mount.T_base_sensor;
     request.motion = config.motion;
-    request.noise_seed = sim::derive_seed(config.seed, sim::stream_id("range-noise/" + mount.name));
+    request.noise_seed = core::derive_seed(config.seed, core::stream_id("range-noise/" + mount.name));
     s.scan = sim::simulate_scan(caster, scene, request);
     s.T_base_sensor_init = sim::perturb(mount.T_base_sensor, config.initial_error, config.seed, mount.name);
     sensors.push_back(std::move(s));
@@ -157,7 +157,7 @@ ExperimentOutcome run_experiment(const ExperimentConfig& config) {
   out.sensors = simulate_sensors(config, scene);
   if (config.deskew && config.motion.moving()) {
     // As a LiDAR odometry front end would: every point into its sensor's frame at t = 0.
-    for (auto& s : out.sensors) s.scan = sim::deskew(s.scan, config.motion, s.mount.T_base_sensor);
+    for (auto& s : out.sensors) s.scan = core::deskew(s.scan, config.motion, s.mount.T_base_sensor);
   }
   out.simulation_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 

@@ -2,31 +2,29 @@
 #include <fstream>
 #include <sstream>
 
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/experiment.hpp"
 #include "granary/sim/lidar_catalogue.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 #include "pipeline_yaml.hpp"
 #include "granary/eval/scene_yaml.hpp"
 #include "scene_yaml_reader.hpp"
-#include "yaml_reader.hpp"
+#include "granary/core/config_reader.hpp"
 
 namespace granary::eval {
 namespace {
 
-using detail::MapReader;
-using detail::validated;
 
-Eigen::Isometry3d read_pose(MapReader& r, const Eigen::Isometry3d& fallback) {
-  const Eigen::Vector3d rpy_rad = sim::rpy_of(fallback.linear());
+Eigen::Isometry3d read_pose(core::MapReader& r, const Eigen::Isometry3d& fallback) {
+  const Eigen::Vector3d rpy_rad = core::rpy_of(fallback.linear());
   const Eigen::Vector3d xyz = r.vec3("xyz_m", fallback.translation());
-  const Eigen::Vector3d rpy_deg = r.vec3("rpy_deg", rpy_rad * (180.0 / sim::kPi));
-  return sim::make_pose(xyz, rpy_deg * (sim::kPi / 180.0));
+  const Eigen::Vector3d rpy_deg = r.vec3("rpy_deg", rpy_rad * (180.0 / core::kPi));
+  return core::make_pose(xyz, rpy_deg * (core::kPi / 180.0));
 }
 
 // A catalogue name or a model file / pattern CSV path (relative to the experiment file), then
 // the sensor's own overrides of the model (physics: {...}, integration_time_s, columns).
-sim::SensorMount read_sensor(MapReader& r) {
+sim::SensorMount read_sensor(core::MapReader& r) {
   sim::SensorMount s;
   s.name = r.text("name", "");
   if (s.name.empty()) r.fail("name", "expected a sensor name");
@@ -54,31 +52,31 @@ sim::SensorMount read_sensor(MapReader& r) {
     if (!(w.y() > w.x()) || w.y() - w.x() > 360.0) {
       r.fail("azimuth_window_deg", "expected [min, max] with min < max and at most 360 deg apart");
     }
-    s.window = {sim::deg_to_rad(w.x()), sim::deg_to_rad(w.y())};
+    s.window = {core::deg_to_rad(w.x()), core::deg_to_rad(w.y())};
   } else {
     r.node("azimuth_window_deg");
   }
-  validated(r, [&] { s.model.validate(); });
+  core::validated(r, [&] { s.model.validate(); });
   return s;
 }
 
 ExperimentConfig parse_document(const YAML::Node& root, const std::string& source) {
   ExperimentConfig c = default_experiment();
   c.source = source;
-  if (!root || root.IsNull()) throw ConfigError(source, 0, "", "expected a YAML map of experiment fields, got an empty document");
-  MapReader top(source, root, "");
+  if (!root || root.IsNull()) throw core::ConfigError(source, 0, "", "expected a YAML map of experiment fields, got an empty document");
+  core::MapReader top(source, root, "");
   c.name = top.text("name", c.name);
   c.seed = static_cast<std::uint64_t>(top.integer("seed", static_cast<int>(c.seed), 0));
 
-  MapReader scene = detail::child_map(top, "scene");
+  core::MapReader scene = core::child_map(top, "scene");
   const std::filesystem::path parent = std::filesystem::path(source).parent_path();
   detail::read_scene_block(scene, c.scene, std::filesystem::is_regular_file(source) ? parent.string() : "");
 
-  MapReader robot = detail::child_map(top, "robot");
+  core::MapReader robot = core::child_map(top, "robot");
   if (c.scene.robot_xyz_m && !robot.has("xyz_m")) c.T_world_base.translation() = *c.scene.robot_xyz_m;
   c.T_world_base = read_pose(robot, c.T_world_base);
   c.motion.velocity_mps = robot.vec3("velocity_mps", c.motion.velocity_mps);
-  c.motion.yaw_rate_radps = sim::deg_to_rad(robot.number("yaw_rate_deg_s", sim::rad_to_deg(c.motion.yaw_rate_radps)));
+  c.motion.yaw_rate_radps = core::deg_to_rad(robot.number("yaw_rate_deg_s", core::rad_to_deg(c.motion.yaw_rate_radps)));
   c.deskew = robot.boolean("deskew", c.deskew);
   robot.reject_unknown();
 
@@ -87,7 +85,7 @@ ExperimentConfig parse_document(const YAML::Node& root, const std::string& sourc
     if (!list.IsSequence() || list.size() < 2) top.fail("sensors", "expected a list of at least two sensors");
     c.rig.sensors.clear();
     for (std::size_t i = 0; i < list.size(); ++i) {
-      MapReader s(source, list[i], "sensors[" + std::to_string(i) + "]");
+      core::MapReader s(source, list[i], "sensors[" + std::to_string(i) + "]");
       sim::SensorMount mount = read_sensor(s);
       s.reject_unknown();
       if (c.rig.has(mount.name)) s.fail("name", "expected unique sensor names, got '" + mount.name + "' twice");
@@ -99,20 +97,20 @@ ExperimentConfig parse_document(const YAML::Node& root, const std::string& sourc
     top.node("sensors");
   }
 
-  MapReader error = detail::child_map(top, "initial_error");
+  core::MapReader error = core::child_map(top, "initial_error");
   c.initial_error.rotation_sigma_rad =
-      sim::deg_to_rad(error.non_negative("rotation_sigma_deg", sim::rad_to_deg(c.initial_error.rotation_sigma_rad)));
+      core::deg_to_rad(error.non_negative("rotation_sigma_deg", core::rad_to_deg(c.initial_error.rotation_sigma_rad)));
   c.initial_error.translation_sigma_m = error.non_negative("translation_sigma_m", c.initial_error.translation_sigma_m);
   error.reject_unknown();
 
-  MapReader pipeline = detail::child_map(top, "pipeline");
+  core::MapReader pipeline = core::child_map(top, "pipeline");
   detail::read_pipeline(pipeline, c.pipeline, c.primary_method);
   std::vector<std::string> sensor_names;
   for (const auto& mount : c.rig.sensors) sensor_names.push_back(mount.name);
   detail::check_pipeline_sensors(pipeline, c.pipeline, sensor_names);
   pipeline.reject_unknown();
 
-  MapReader evaluation = detail::child_map(top, "evaluation");
+  core::MapReader evaluation = core::child_map(top, "evaluation");
   c.point_to_plane.k = evaluation.integer("plane_k", c.point_to_plane.k, 3);
   c.point_to_plane.max_neighbor_distance_m =
       evaluation.positive("max_neighbor_distance_m", c.point_to_plane.max_neighbor_distance_m);
@@ -144,7 +142,7 @@ ExperimentConfig parse_document(const YAML::Node& root, const std::string& sourc
 ExperimentConfig default_experiment() {
   ExperimentConfig c;
   c.scene = preset_scene("warehouse-equipment");
-  c.T_world_base = sim::make_pose({6.0, -2.0, 0.0}, {0.0, 0.0, 0.0});
+  c.T_world_base = core::make_pose({6.0, -2.0, 0.0}, {0.0, 0.0, 0.0});
   c.rig = sim::default_rig();
   c.pipeline.reference = registration::kReferenceAuto;
   c.pipeline.crop = registration::CropMode::kBoxes;
@@ -159,17 +157,17 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
+    throw core::ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
   }
   try {
     return parse_document(root, source_name);
   } catch (const YAML::Exception& e) {  // a shape yaml-cpp itself rejects
-    throw ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
+    throw core::ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
   }
 }
 
 ExperimentConfig load_experiment(const std::string& path) {
-  return parse_experiment(detail::read_text_file(path, "experiment file"), path);
+  return parse_experiment(core::read_text_file(path, "experiment file"), path);
 }
 
 }  // namespace granary::eval

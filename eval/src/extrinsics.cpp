@@ -8,9 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "granary/eval/config_error.hpp"
-#include "granary/sim/pose.hpp"
-#include "yaml_reader.hpp"
+#include "granary/core/config_error.hpp"
+#include "granary/core/pose.hpp"
+#include "granary/core/config_reader.hpp"
 
 namespace granary::eval {
 namespace {
@@ -42,7 +42,7 @@ void write_extrinsics_yaml(const std::string& path, const Extrinsics& extrinsics
   for (const auto& e : extrinsics.sensors) {
     const Eigen::Quaterniond q(e.T_base_sensor.linear());
     const Eigen::Vector3d t = e.T_base_sensor.translation();
-    const Eigen::Vector3d rpy = sim::rpy_of(e.T_base_sensor.linear()) * (180.0 / sim::kPi);
+    const Eigen::Vector3d rpy = core::rpy_of(e.T_base_sensor.linear()) * (180.0 / core::kPi);
     y << YAML::Key << e.sensor << YAML::Value << YAML::BeginMap;
     y << YAML::Key << "parent_frame" << YAML::Value << extrinsics.base_frame;
     y << YAML::Key << "child_frame" << YAML::Value << e.sensor;
@@ -63,19 +63,19 @@ Extrinsics parse_extrinsics_yaml(const std::string& yaml_text, const std::string
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
+    throw core::ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
   }
-  if (!root || !root.IsMap()) throw ConfigError(source, 0, "", "expected a map with base_frame and sensors");
+  if (!root || !root.IsMap()) throw core::ConfigError(source, 0, "", "expected a map with base_frame and sensors");
   Extrinsics x;
   try {
-    detail::MapReader top(source, root, "");
+    core::MapReader top(source, root, "");
     x.base_frame = top.text("base_frame", x.base_frame);
     if (!top.has("sensors")) top.fail("sensors", "expected a map of sensor name -> extrinsic");
-    detail::MapReader sensors = detail::child_map(top, "sensors");
+    core::MapReader sensors = core::child_map(top, "sensors");
     const YAML::Node list = top.node("sensors");
     for (const auto& kv : list) {
       const std::string name = kv.first.Scalar();
-      detail::MapReader s = detail::child_map(sensors, name);
+      core::MapReader s = core::child_map(sensors, name);
       NamedExtrinsic e;
       e.sensor = s.text("child_frame", name);
       if (e.sensor != name) s.fail("child_frame", "expected the sensor's name '" + name + "', got '" + e.sensor + "'");
@@ -108,8 +108,8 @@ Extrinsics parse_extrinsics_yaml(const std::string& yaml_text, const std::string
       }
       if (has_rpy) {
         const Eigen::Vector3d rpy_deg = s.vec3("rpy_deg", Eigen::Vector3d::Zero());
-        const Eigen::Matrix3d R_rpy = sim::make_pose(Eigen::Vector3d::Zero(), rpy_deg * (sim::kPi / 180.0)).linear();
-        if (has_q && sim::rotation_angle(R.transpose() * R_rpy) > 0.01 * sim::kPi / 180.0) {
+        const Eigen::Matrix3d R_rpy = core::make_pose(Eigen::Vector3d::Zero(), rpy_deg * (core::kPi / 180.0)).linear();
+        if (has_q && core::rotation_angle(R.transpose() * R_rpy) > 0.01 * core::kPi / 180.0) {
           s.fail("rpy_deg", "expected the same rotation as quaternion_xyzw (edit one and delete the other)");
         }
         if (!has_q) R = R_rpy;
@@ -121,21 +121,21 @@ Extrinsics parse_extrinsics_yaml(const std::string& yaml_text, const std::string
     }
     top.reject_unknown();
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
+    throw core::ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
   }
-  if (x.sensors.empty()) throw ConfigError(source, 0, "sensors", "expected at least one sensor");
+  if (x.sensors.empty()) throw core::ConfigError(source, 0, "sensors", "expected at least one sensor");
   return x;
 }
 
 Extrinsics read_extrinsics_yaml(const std::string& path) {
-  return parse_extrinsics_yaml(detail::read_text_file(path, "extrinsics file"), path);
+  return parse_extrinsics_yaml(core::read_text_file(path, "extrinsics file"), path);
 }
 
 std::string urdf_joints(const Extrinsics& x) {
   std::ostringstream out;
   for (const auto& e : x.sensors) {
     const Eigen::Vector3d t = e.T_base_sensor.translation();
-    const Eigen::Vector3d rpy = sim::rpy_of(e.T_base_sensor.linear());
+    const Eigen::Vector3d rpy = core::rpy_of(e.T_base_sensor.linear());
     out << "<joint name=\"" << e.sensor << "_joint\" type=\"fixed\">\n"
         << "  <parent link=\"" << x.base_frame << "\"/>\n"
         << "  <child link=\"" << e.sensor << "\"/>\n"

@@ -8,11 +8,12 @@
 #include <limits>
 
 #include "granary/registration/preprocess.hpp"
+#include "granary/core/units.hpp"
 
 namespace granary::eval {
 
 double gaussian_entropy(double determinant) {
-  constexpr double two_pi_e = 2.0 * 3.14159265358979323846 * 2.718281828459045;
+  constexpr double two_pi_e = 2.0 * core::kPi * 2.718281828459045;
   return 0.5 * std::log(two_pi_e * two_pi_e * two_pi_e * determinant);
 }
 

@@ -4,15 +4,15 @@
 #include <fstream>
 #include <sstream>
 
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/pipeline_config.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 
 namespace granary::eval {
 namespace detail {
 namespace {
 
-void read_registration(MapReader& r, registration::RegistrationSettings& s) {
+void read_registration(core::MapReader& r, registration::RegistrationSettings& s) {
   s.max_correspondence_distance_m = r.positive("max_correspondence_distance_m", s.max_correspondence_distance_m);
   s.max_iterations = r.integer("max_iterations", s.max_iterations, 1);
   s.transformation_epsilon = r.non_negative("transformation_epsilon", s.transformation_epsilon);
@@ -23,17 +23,17 @@ void read_registration(MapReader& r, registration::RegistrationSettings& s) {
   s.ndt_resolution_m = r.positive("ndt_resolution_m", s.ndt_resolution_m);
   s.ndt_step_size_m = r.positive("ndt_step_size_m", s.ndt_step_size_m);
   s.min_inlier_ratio = r.non_negative("min_inlier_ratio", s.min_inlier_ratio);
-  validated(r, [&] { s.validate(); });
+  core::validated(r, [&] { s.validate(); });
 }
 
-void read_footprint(MapReader& r, registration::FootprintSettings& s) {
-  s.azimuth_bin_rad = sim::deg_to_rad(r.positive("azimuth_bin_deg", sim::rad_to_deg(s.azimuth_bin_rad)));
-  s.angular_margin_rad = sim::deg_to_rad(r.non_negative("angular_margin_deg", sim::rad_to_deg(s.angular_margin_rad)));
+void read_footprint(core::MapReader& r, registration::FootprintSettings& s) {
+  s.azimuth_bin_rad = core::deg_to_rad(r.positive("azimuth_bin_deg", core::rad_to_deg(s.azimuth_bin_rad)));
+  s.angular_margin_rad = core::deg_to_rad(r.non_negative("angular_margin_deg", core::rad_to_deg(s.angular_margin_rad)));
   s.range_margin_m = r.non_negative("range_margin_m", s.range_margin_m);
-  validated(r, [&] { s.validate(); });
+  core::validated(r, [&] { s.validate(); });
 }
 
-registration::Method read_method(MapReader& r, const YAML::Node& n, const std::string& field) {
+registration::Method read_method(core::MapReader& r, const YAML::Node& n, const std::string& field) {
   std::string names;
   for (auto m : registration::all_methods()) names += (names.empty() ? "" : ", ") + registration::to_string(m);
   const auto m = n.IsScalar() ? registration::method_from_string(n.Scalar()) : std::nullopt;
@@ -43,7 +43,7 @@ registration::Method read_method(MapReader& r, const YAML::Node& n, const std::s
 
 }  // namespace
 
-void read_pipeline(MapReader& r, registration::PipelineSettings& p, registration::Method& primary) {
+void read_pipeline(core::MapReader& r, registration::PipelineSettings& p, registration::Method& primary) {
   p.reference = r.text("reference", p.reference);
   if (p.reference.empty()) r.fail("reference", "expected auto, by-density or a sensor name");
   if (r.has("methods")) {
@@ -69,11 +69,11 @@ void read_pipeline(MapReader& r, registration::PipelineSettings& p, registration
   p.min_points = static_cast<std::size_t>(r.integer("min_points", static_cast<int>(p.min_points), 1));
   p.min_overlap_ratio = r.non_negative("min_overlap_ratio", p.min_overlap_ratio);
   if (r.has("crop_boxes")) {
-    MapReader boxes = child_map(r, "crop_boxes");
+    core::MapReader boxes = core::child_map(r, "crop_boxes");
     p.crop_boxes_base.clear();
     for (const auto& kv : r.node("crop_boxes")) {
       const std::string name = kv.first.Scalar();
-      MapReader b = child_map(boxes, name);
+      core::MapReader b = core::child_map(boxes, name);
       registration::CropBox box;
       box.min_m = b.vec3("min_m", box.min_m);
       box.max_m = b.vec3("max_m", box.max_m);
@@ -93,16 +93,16 @@ void read_pipeline(MapReader& r, registration::PipelineSettings& p, registration
   if (p.crop == registration::CropMode::kBoxes && p.crop_boxes_base.empty()) {
     r.fail("crop", "expected crop_boxes for crop: boxes (or crop: auto)");
   }
-  MapReader overlap = child_map(r, "overlap");
+  core::MapReader overlap = core::child_map(r, "overlap");
   read_footprint(overlap, p.footprint);
   overlap.reject_unknown();
-  MapReader reg = child_map(r, "registration");
+  core::MapReader reg = core::child_map(r, "registration");
   read_registration(reg, p.registration);
   reg.reject_unknown();
-  validated(r, [&] { p.validate(); });
+  core::validated(r, [&] { p.validate(); });
 }
 
-void check_pipeline_sensors(MapReader& r, const registration::PipelineSettings& p,
+void check_pipeline_sensors(core::MapReader& r, const registration::PipelineSettings& p,
                             const std::vector<std::string>& names) {
   const auto known = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) != names.end(); };
   std::string list;
@@ -132,22 +132,22 @@ PipelineConfig parse_pipeline_config(const std::string& yaml_text, const std::st
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
+    throw core::ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
   }
   if (!root || root.IsNull()) return c;
-  if (!root.IsMap()) throw ConfigError(source_name, 0, "", "expected a YAML map of pipeline fields");
+  if (!root.IsMap()) throw core::ConfigError(source_name, 0, "", "expected a YAML map of pipeline fields");
   try {
-    detail::MapReader r(source_name, root, "");
+    core::MapReader r(source_name, root, "");
     detail::read_pipeline(r, c.settings, c.primary_method);
     r.reject_unknown();
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
+    throw core::ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
   }
   return c;
 }
 
 PipelineConfig load_pipeline_config(const std::string& path) {
-  return parse_pipeline_config(detail::read_text_file(path, "pipeline file"), path);
+  return parse_pipeline_config(core::read_text_file(path, "pipeline file"), path);
 }
 
 }  // namespace granary::eval

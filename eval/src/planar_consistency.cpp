@@ -12,11 +12,11 @@
 #include <limits>
 #include <numeric>
 #include <set>
+#include "granary/core/units.hpp"
 
 namespace granary::eval {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Fit {
@@ -56,8 +56,8 @@ std::optional<Fit> ransac(const registration::Cloud& cloud, const std::vector<in
 
 std::string orientation_label(const Eigen::Vector3d& normal) {
   const double vertical = std::abs(normal.z());
-  if (vertical > std::cos(10.0 * kPi / 180.0)) return "horizontal";
-  if (vertical < std::sin(10.0 * kPi / 180.0)) return "vertical";
+  if (vertical > std::cos(10.0 * core::kPi / 180.0)) return "horizontal";
+  if (vertical < std::sin(10.0 * core::kPi / 180.0)) return "vertical";
   return "inclined";
 }
 
@@ -118,7 +118,7 @@ std::vector<PlaneConsistency> planar_consistency_ransac(const registration::Clou
   std::vector<PlaneConsistency> out;
   if (source.empty() || target.empty()) return out;
   std::vector<int> remaining = all_indices(target);
-  const double max_angle = s.max_normal_angle_deg * kPi / 180.0;
+  const double max_angle = s.max_normal_angle_deg * core::kPi / 180.0;
   for (int extracted = 0; extracted < s.max_planes; ++extracted) {
     const auto t = ransac(target, remaining, s);
     if (!t) break;

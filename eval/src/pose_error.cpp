@@ -1,18 +1,18 @@
 #include "granary/eval/pose_error.hpp"
 
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 
 namespace granary::eval {
 
-double PoseError::rotation_deg() const { return sim::rad_to_deg(rotation_rad); }
-Eigen::Vector3d PoseError::rpy_deg() const { return rpy_rad * (180.0 / sim::kPi); }
+double PoseError::rotation_deg() const { return core::rad_to_deg(rotation_rad); }
+Eigen::Vector3d PoseError::rpy_deg() const { return rpy_rad * (180.0 / core::kPi); }
 
 PoseError pose_error(const Eigen::Isometry3d& T_gt, const Eigen::Isometry3d& T_est) {
   const Eigen::Isometry3d E = T_gt.inverse() * T_est;
   PoseError out;
-  out.rotation_rad = sim::rotation_angle(E.linear());
+  out.rotation_rad = core::rotation_angle(E.linear());
   out.translation_m = E.translation().norm();
-  out.rpy_rad = sim::rpy_of(E.linear());
+  out.rpy_rad = core::rpy_of(E.linear());
   out.xyz_m = E.translation();
   return out;
 }

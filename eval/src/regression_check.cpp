@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/sweep_summary.hpp"
 
 namespace granary::eval {
@@ -49,15 +49,15 @@ void compare(const BaselineCheck& c, const std::string& what, double value, std:
 
 std::vector<BaselineCheck> load_baseline(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, "", "cannot open the baseline");
+  if (!in) throw core::ConfigError(path, 0, "", "cannot open the baseline");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw ConfigError(path, 0, "", std::string("invalid JSON: ") + e.what());
+    throw core::ConfigError(path, 0, "", std::string("invalid JSON: ") + e.what());
   }
   if (!j.is_object() || !j.contains("checks") || !j["checks"].is_array() || j["checks"].empty()) {
-    throw ConfigError(path, 0, "checks", "expected a non-empty list of {sensor, method, metric, value, tolerance}");
+    throw core::ConfigError(path, 0, "checks", "expected a non-empty list of {sensor, method, metric, value, tolerance}");
   }
   std::vector<BaselineCheck> checks;
   for (std::size_t i = 0; i < j["checks"].size(); ++i) {
@@ -73,9 +73,9 @@ std::vector<BaselineCheck> load_baseline(const std::string& path) {
       b.cell = c.value("cell", -1);
       b.higher_is_better = c.value("higher_is_better", false);
     } catch (const nlohmann::json::exception&) {
-      throw ConfigError(path, 0, field, "expected sensor, method, metric (strings), value and tolerance (numbers)");
+      throw core::ConfigError(path, 0, field, "expected sensor, method, metric (strings), value and tolerance (numbers)");
     }
-    if (!(b.tolerance >= 0.0)) throw ConfigError(path, 0, field + ".tolerance", "expected a non-negative number");
+    if (!(b.tolerance >= 0.0)) throw core::ConfigError(path, 0, field + ".tolerance", "expected a non-negative number");
     checks.push_back(b);
   }
   return checks;
@@ -93,7 +93,7 @@ std::vector<Regression> check_against_baseline(const std::string& target, const 
         if (row.sensor != c.sensor || row.method != c.method || (c.cell >= 0 && row.cell != c.cell)) continue;
         bool known = false;
         const double v = summary_metric(row, c.metric, known);
-        if (!known) throw ConfigError(target, 0, c.metric, "expected a summary metric (rotation_median_deg, success_rate, ...)");
+        if (!known) throw core::ConfigError(target, 0, c.metric, "expected a summary metric (rotation_median_deg, success_rate, ...)");
         matched = true;
         compare(c, c.sensor + " " + c.method + " cell " + std::to_string(row.cell) + " " + c.metric, v, out);
       }
@@ -104,15 +104,15 @@ std::vector<Regression> check_against_baseline(const std::string& target, const 
   }
   const fs::path report_path = fs::is_directory(p) ? p / "report.json" : p;
   std::ifstream in(report_path);
-  if (!in) throw ConfigError(report_path.string(), 0, "", "cannot open the report (or a sweep directory)");
+  if (!in) throw core::ConfigError(report_path.string(), 0, "", "cannot open the report (or a sweep directory)");
   nlohmann::json report;
   try {
     report = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw ConfigError(report_path.string(), 0, "", std::string("invalid JSON: ") + e.what());
+    throw core::ConfigError(report_path.string(), 0, "", std::string("invalid JSON: ") + e.what());
   }
   if (!report.contains("results") || !report["results"].is_array()) {
-    throw ConfigError(report_path.string(), 0, "results", "expected a granary report with results");
+    throw core::ConfigError(report_path.string(), 0, "results", "expected a granary report with results");
   }
   for (const auto& c : checks) {
     const nlohmann::json* row = nullptr;

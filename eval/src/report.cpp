@@ -10,11 +10,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "granary/eval/config_error.hpp"
+#include "granary/core/cloud_file.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/top_view.hpp"
 #include "granary/sim/lidar_simulator.hpp"
-#include "granary/sim/pose.hpp"
-#include "yaml_reader.hpp"
+#include "granary/core/pose.hpp"
+#include "granary/core/config_reader.hpp"
 #include "report_text.hpp"
 
 namespace granary::eval {
@@ -32,7 +33,7 @@ nlohmann::json vector_json(const Eigen::Vector3d& v) {
 
 nlohmann::json pose_json(const Eigen::Isometry3d& T) {
   const Eigen::Quaterniond q(T.linear());
-  const Eigen::Vector3d rpy = sim::rpy_of(T.linear()) * (180.0 / sim::kPi);
+  const Eigen::Vector3d rpy = core::rpy_of(T.linear()) * (180.0 / core::kPi);
   return {{"xyz_m", {T.translation().x(), T.translation().y(), T.translation().z()}},
           {"quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}},
           {"rpy_deg", {rpy.x(), rpy.y(), rpy.z()}}};
@@ -50,12 +51,12 @@ nlohmann::json planes_json(const std::vector<PlaneConsistency>& planes) {
     out.push_back({{"label", p.label},
                    {"found_by", p.found_by},
                    {"truth_plane_id", p.truth_plane_id >= 0 ? nlohmann::json(p.truth_plane_id) : nlohmann::json()},
-                   {"normal_angle_error_deg", number_or_null(sim::rad_to_deg(p.normal_angle_rad))},
+                   {"normal_angle_error_deg", number_or_null(core::rad_to_deg(p.normal_angle_rad))},
                    {"source_to_target_distance_m", number_or_null(p.source_to_target_distance_m)},
                    {"target_to_source_distance_m", number_or_null(p.target_to_source_distance_m)},
-                   {"source_truth_normal_error_deg", number_or_null(sim::rad_to_deg(p.source_truth_angle_rad))},
+                   {"source_truth_normal_error_deg", number_or_null(core::rad_to_deg(p.source_truth_angle_rad))},
                    {"source_truth_offset_m", number_or_null(p.source_truth_offset_m)},
-                   {"target_truth_normal_error_deg", number_or_null(sim::rad_to_deg(p.target_truth_angle_rad))},
+                   {"target_truth_normal_error_deg", number_or_null(core::rad_to_deg(p.target_truth_angle_rad))},
                    {"target_truth_offset_m", number_or_null(p.target_truth_offset_m)},
                    {"source_plane", plane(p.source)},
                    {"target_plane", plane(p.target)}});
@@ -85,7 +86,7 @@ nlohmann::json accuracy_bound_json(const AccuracyBound& b) {
   j["samples"] = b.samples;
   j["lever_arm_m"] = number_or_null(b.lever_arm_m);
   if (b.valid) {
-    j["rotation_std_deg"] = vector_json(b.rotation_std_rad * (180.0 / sim::kPi));
+    j["rotation_std_deg"] = vector_json(b.rotation_std_rad * (180.0 / core::kPi));
     j["translation_std_m"] = vector_json(b.translation_std_m);
   } else {
     j["rotation_std_deg"] = nullptr;
@@ -279,7 +280,7 @@ void write_outputs(const ExperimentOutcome& o, const std::string& dir) {
   Extrinsics est;
   gt.base_frame = init.base_frame = est.base_frame = kBaseFrame;
   for (const auto& s : o.sensors) {
-    sim::write_scan_pcd((fs::path(dir) / "clouds" / (s.mount.name + ".pcd")).string(), s.scan);
+    core::write_scan_pcd((fs::path(dir) / "clouds" / (s.mount.name + ".pcd")).string(), s.scan);
     gt.sensors.push_back({s.mount.name, s.mount.T_base_sensor});
     init.sensors.push_back({s.mount.name, s.T_base_sensor_init});
     if (s.mount.name == o.star.reference.sensor) est.sensors.push_back({s.mount.name, s.T_base_sensor_init});

@@ -7,7 +7,7 @@
 
 #include "granary/eval/report.hpp"
 #include "granary/eval/top_view.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 
 namespace granary::eval {
 namespace {
@@ -77,11 +77,11 @@ void plane_table(std::ostringstream& out, const ExperimentOutcome& o, bool truth
     for (const auto& plane : truth ? p.planes_truth : p.planes_ransac) {
       any = true;
       out << "| " << p.pair_kind << ": " << p.source << " -> " << p.target << " | Plane " << ++index << " ("
-          << capitalised(plane.label) << ") | " << num(sim::rad_to_deg(plane.normal_angle_rad), 5) << " | "
+          << capitalised(plane.label) << ") | " << num(core::rad_to_deg(plane.normal_angle_rad), 5) << " | "
           << num(plane.source_to_target_distance_m, 4) << " |";
       if (truth) {
-        out << " " << num(sim::rad_to_deg(plane.source_truth_angle_rad), 4) << " / "
-            << num(plane.source_truth_offset_m, 4) << " | " << num(sim::rad_to_deg(plane.target_truth_angle_rad), 4)
+        out << " " << num(core::rad_to_deg(plane.source_truth_angle_rad), 4) << " / "
+            << num(plane.source_truth_offset_m, 4) << " | " << num(core::rad_to_deg(plane.target_truth_angle_rad), 4)
             << " / " << num(plane.target_truth_offset_m, 4) << " |";
       }
       out << "\n";
@@ -157,7 +157,7 @@ std::string report_markdown(const ExperimentOutcome& o) {
     if (weak.empty()) weak = "none";
     out << "| " << p.pair_kind << ": " << p.source << " -> " << p.target << " | " << p.bound.samples << " | ";
     if (p.bound.valid) {
-      out << triple(p.bound.rotation_std_rad * (180.0 / sim::kPi), 5) << " | " << triple(p.bound.translation_std_m, 5);
+      out << triple(p.bound.rotation_std_rad * (180.0 / core::kPi), 5) << " | " << triple(p.bound.translation_std_m, 5);
     } else {
       out << "n/a (" << p.bound.reason << ") | n/a";
     }

@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 
 namespace granary::eval {
 namespace {
@@ -77,13 +77,13 @@ double number_of(const nlohmann::json& j, const char* key) {
 }  // namespace
 
 ResultsStore::ResultsStore(const std::string& path, bool create) : path_(path) {
-  if (!create && !std::filesystem::is_regular_file(path)) throw ConfigError(path, 0, "", "no results store here");
+  if (!create && !std::filesystem::is_regular_file(path)) throw core::ConfigError(path, 0, "", "no results store here");
   const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0) | SQLITE_OPEN_FULLMUTEX;
   if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : "cannot open";
     sqlite3_close(db_);
     db_ = nullptr;
-    throw ConfigError(path, 0, "", "cannot open the results store: " + message);
+    throw core::ConfigError(path, 0, "", "cannot open the results store: " + message);
   }
   sqlite3_busy_timeout(db_, 10000);
   try {
@@ -93,7 +93,7 @@ ResultsStore::ResultsStore(const std::string& path, bool create) : path_(path) {
   } catch (const std::exception& e) {
     sqlite3_close(db_);
     db_ = nullptr;
-    throw ConfigError(path, 0, "", std::string("not a granary results store (") + e.what() + ")");
+    throw core::ConfigError(path, 0, "", std::string("not a granary results store (") + e.what() + ")");
   }
 }
 
@@ -199,7 +199,7 @@ std::vector<StoredResult> ResultsStore::results() const {
 }
 
 std::size_t ResultsStore::merge_from(const std::string& other_path) {
-  if (!std::filesystem::is_regular_file(other_path)) throw ConfigError(other_path, 0, "", "no results store here");
+  if (!std::filesystem::is_regular_file(other_path)) throw core::ConfigError(other_path, 0, "", "no results store here");
   const std::size_t before = trial_count();
   std::lock_guard<std::mutex> lock(mutex_);
   {
@@ -215,7 +215,7 @@ std::size_t ResultsStore::merge_from(const std::string& other_path) {
   } catch (const std::exception& e) {
     exec("ROLLBACK;");
     exec("DETACH DATABASE other;");
-    throw ConfigError(other_path, 0, "", std::string("cannot merge: ") + e.what());
+    throw core::ConfigError(other_path, 0, "", std::string("cannot merge: ") + e.what());
   }
   exec("DETACH DATABASE other;");
   Statement count(db_, "SELECT COUNT(*) FROM trials");

@@ -5,17 +5,16 @@
 #include <functional>
 #include <sstream>
 
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "scene_yaml_reader.hpp"
+#include "granary/core/units.hpp"
 
 namespace granary::eval {
 namespace {
 
 namespace fs = std::filesystem;
-using detail::MapReader;
-using detail::validated;
 
-constexpr double kRadPerDeg = M_PI / 180.0;
+constexpr double kRadPerDeg = core::kPi / 180.0;
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
@@ -24,8 +23,8 @@ std::string joined(const std::vector<std::string>& names) {
 }
 
 template <class T>
-void read_list(MapReader& r, const std::string& key, const std::string& expected, std::vector<T>& out,
-               const std::function<T(MapReader&)>& read_one) {
+void read_list(core::MapReader& r, const std::string& key, const std::string& expected, std::vector<T>& out,
+               const std::function<T(core::MapReader&)>& read_one) {
   if (!r.has(key)) {
     r.node(key);
     return;
@@ -34,14 +33,14 @@ void read_list(MapReader& r, const std::string& key, const std::string& expected
   if (!list.IsSequence()) r.fail(key, "expected a list of " + expected);
   out.clear();
   for (std::size_t i = 0; i < list.size(); ++i) {
-    MapReader item(r.file(), list[i], r.field(key) + "[" + std::to_string(i) + "]");
+    core::MapReader item(r.file(), list[i], r.field(key) + "[" + std::to_string(i) + "]");
     out.push_back(read_one(item));
     item.reject_unknown();
   }
 }
 
 template <class E>
-E read_enum(MapReader& r, const std::string& key, E fallback, const std::vector<E>& values) {
+E read_enum(core::MapReader& r, const std::string& key, E fallback, const std::vector<E>& values) {
   std::vector<std::string> names;
   for (E v : values) names.push_back(scenes::to_string(v));
   const std::string text = r.text(key, scenes::to_string(fallback));
@@ -51,20 +50,20 @@ E read_enum(MapReader& r, const std::string& key, E fallback, const std::vector<
   r.fail(key, "expected one of " + joined(names) + ", got '" + text + "'");
 }
 
-scenes::WallSide read_wall(MapReader& r, scenes::WallSide fallback) {
+scenes::WallSide read_wall(core::MapReader& r, scenes::WallSide fallback) {
   using scenes::WallSide;
   return read_enum(r, "wall", fallback, {WallSide::kSouth, WallSide::kNorth, WallSide::kEast, WallSide::kWest});
 }
 
-double read_angle(MapReader& r, const std::string& key_deg, double fallback_rad) {
+double read_angle(core::MapReader& r, const std::string& key_deg, double fallback_rad) {
   return r.positive(key_deg, fallback_rad / kRadPerDeg) * kRadPerDeg;
 }
 
-void read_grain(MapReader& g, scenes::GrainSurfaceParams& p) {
+void read_grain(core::MapReader& g, scenes::GrainSurfaceParams& p) {
   p.seed = static_cast<std::uint64_t>(g.integer("seed", static_cast<int>(p.seed), 0));
   p.undulation_amplitude_m = g.non_negative("undulation_amplitude_m", p.undulation_amplitude_m);
   p.undulation_wavelength_m = g.positive("undulation_wavelength_m", p.undulation_wavelength_m);
-  read_list<scenes::GrainPile>(g, "piles", "{center_m, height_m, repose_angle_deg}", p.piles, [](MapReader& m) {
+  read_list<scenes::GrainPile>(g, "piles", "{center_m, height_m, repose_angle_deg}", p.piles, [](core::MapReader& m) {
     scenes::GrainPile pile;
     pile.center_xy_m = m.vec2("center_m", pile.center_xy_m);
     pile.height_m = m.positive("height_m", pile.height_m);
@@ -72,7 +71,7 @@ void read_grain(MapReader& g, scenes::GrainSurfaceParams& p) {
     return pile;
   });
   read_list<scenes::GrainRidge>(g, "ridges", "{start_m, end_m, height_m, repose_angle_deg}", p.ridges,
-                                [](MapReader& m) {
+                                [](core::MapReader& m) {
                                   scenes::GrainRidge ridge;
                                   ridge.start_xy_m = m.vec2("start_m", ridge.start_xy_m);
                                   ridge.end_xy_m = m.vec2("end_m", ridge.end_xy_m);
@@ -81,7 +80,7 @@ void read_grain(MapReader& g, scenes::GrainSurfaceParams& p) {
                                   return ridge;
                                 });
   read_list<scenes::RobotTrack>(g, "tracks", "{start_m, end_m, gauge_m, rut_width_m, depth_m}", p.tracks,
-                                [](MapReader& m) {
+                                [](core::MapReader& m) {
                                   scenes::RobotTrack t;
                                   t.start_xy_m = m.vec2("start_m", t.start_xy_m);
                                   t.end_xy_m = m.vec2("end_m", t.end_xy_m);
@@ -92,7 +91,7 @@ void read_grain(MapReader& g, scenes::GrainSurfaceParams& p) {
                                 });
 }
 
-void read_warehouse(MapReader& r, scenes::WarehouseParams& p) {
+void read_warehouse(core::MapReader& r, scenes::WarehouseParams& p) {
   using scenes::OpeningKind;
   using scenes::RoofShape;
   p.length_m = r.positive("length_m", p.length_m);
@@ -108,11 +107,11 @@ void read_warehouse(MapReader& r, scenes::WarehouseParams& p) {
   p.column_size_m = r.positive("column_size_m", p.column_size_m);
   p.interior_column_rows = r.integer("interior_column_rows", p.interior_column_rows, 0);
   p.grain.cell_m = r.positive("grain_cell_m", p.grain.cell_m);
-  MapReader grain = detail::child_map(r, "grain");
+  core::MapReader grain = core::child_map(r, "grain");
   read_grain(grain, p.grain);
   grain.reject_unknown();
   read_list<scenes::WallOpening>(r, "openings", "{wall, kind, center_m, bottom_m, width_m, height_m}", p.openings,
-                                 [](MapReader& m) {
+                                 [](core::MapReader& m) {
                                    scenes::WallOpening o;
                                    o.wall = read_wall(m, o.wall);
                                    o.kind = read_enum(m, "kind", o.kind,
@@ -123,21 +122,21 @@ void read_warehouse(MapReader& r, scenes::WarehouseParams& p) {
                                    o.height_m = m.positive("height_m", o.height_m);
                                    return o;
                                  });
-  read_list<scenes::BoxEquipment>(r, "boxes", "{center_m, size_m}", p.boxes, [](MapReader& m) {
+  read_list<scenes::BoxEquipment>(r, "boxes", "{center_m, size_m}", p.boxes, [](core::MapReader& m) {
     scenes::BoxEquipment box;
     const Eigen::Vector2d c = m.vec2("center_m", box.center_m.head<2>());
     box.center_m = {c.x(), c.y(), 0.0};
     box.size_m = m.vec3("size_m", box.size_m);
     return box;
   });
-  read_list<scenes::DuctEquipment>(r, "ducts", "{start_m, end_m, radius_m}", p.ducts, [](MapReader& m) {
+  read_list<scenes::DuctEquipment>(r, "ducts", "{start_m, end_m, radius_m}", p.ducts, [](core::MapReader& m) {
     scenes::DuctEquipment duct;
     duct.start_xy_m = m.vec2("start_m", duct.start_xy_m);
     duct.end_xy_m = m.vec2("end_m", duct.end_xy_m);
     duct.radius_m = m.positive("radius_m", duct.radius_m);
     return duct;
   });
-  read_list<scenes::ConveyorEquipment>(r, "conveyors", "{start_m, end_m, width_m}", p.conveyors, [](MapReader& m) {
+  read_list<scenes::ConveyorEquipment>(r, "conveyors", "{start_m, end_m, width_m}", p.conveyors, [](core::MapReader& m) {
     scenes::ConveyorEquipment c;
     c.start_m = m.vec3("start_m", c.start_m);
     c.end_m = m.vec3("end_m", c.end_m);
@@ -145,7 +144,7 @@ void read_warehouse(MapReader& r, scenes::WarehouseParams& p) {
     return c;
   });
   read_list<scenes::LadderEquipment>(r, "ladders", "{wall, position_m, height_m, width_m}", p.ladders,
-                                     [](MapReader& m) {
+                                     [](core::MapReader& m) {
                                        scenes::LadderEquipment l;
                                        l.wall = read_wall(m, l.wall);
                                        l.position_m = m.number("position_m", l.position_m);
@@ -153,20 +152,20 @@ void read_warehouse(MapReader& r, scenes::WarehouseParams& p) {
                                        l.width_m = m.positive("width_m", l.width_m);
                                        return l;
                                      });
-  read_list<scenes::LightEquipment>(r, "lights", "{center_m, size_m}", p.lights, [](MapReader& m) {
+  read_list<scenes::LightEquipment>(r, "lights", "{center_m, size_m}", p.lights, [](core::MapReader& m) {
     scenes::LightEquipment l;
     l.center_m = m.vec3("center_m", l.center_m);
     l.size_m = m.vec3("size_m", l.size_m);
     return l;
   });
-  read_list<scenes::PipeEquipment>(r, "pipes", "{start_m, end_m, radius_m}", p.pipes, [](MapReader& m) {
+  read_list<scenes::PipeEquipment>(r, "pipes", "{start_m, end_m, radius_m}", p.pipes, [](core::MapReader& m) {
     scenes::PipeEquipment pipe;
     pipe.start_m = m.vec3("start_m", pipe.start_m);
     pipe.end_m = m.vec3("end_m", pipe.end_m);
     pipe.radius_m = m.positive("radius_m", pipe.radius_m);
     return pipe;
   });
-  read_list<scenes::Walkway>(r, "walkways", "{wall, start_m, end_m, height_m, width_m}", p.walkways, [](MapReader& m) {
+  read_list<scenes::Walkway>(r, "walkways", "{wall, start_m, end_m, height_m, width_m}", p.walkways, [](core::MapReader& m) {
     scenes::Walkway w;
     w.wall = read_wall(m, w.wall);
     w.start_m = m.number("start_m", w.start_m);
@@ -176,10 +175,10 @@ void read_warehouse(MapReader& r, scenes::WarehouseParams& p) {
     return w;
   });
   p.duct_segments = r.integer("duct_segments", p.duct_segments, 3);
-  validated(r, [&] { p.validate(); });
+  core::validated(r, [&] { p.validate(); });
 }
 
-void read_silo(MapReader& r, scenes::SiloParams& p) {
+void read_silo(core::MapReader& r, scenes::SiloParams& p) {
   p.radius_m = r.positive("radius_m", p.radius_m);
   p.wall_height_m = r.positive("wall_height_m", p.wall_height_m);
   p.depth_below_m = r.non_negative("depth_below_m", p.depth_below_m);
@@ -194,10 +193,10 @@ void read_silo(MapReader& r, scenes::SiloParams& p) {
   p.hatch = r.boolean("hatch", p.hatch);
   p.cables = r.integer("cables", p.cables, 0);
   p.cable_radius_m = r.positive("cable_radius_m", p.cable_radius_m);
-  validated(r, [&] { p.validate(); });
+  core::validated(r, [&] { p.validate(); });
 }
 
-void read_mesh_options(MapReader& r, scenes::MeshFileOptions& m, const std::string& base_dir) {
+void read_mesh_options(core::MapReader& r, scenes::MeshFileOptions& m, const std::string& base_dir) {
   auto resolve = [&](const std::string& p) {
     return fs::path(p).is_absolute() || base_dir.empty() ? p : (fs::path(base_dir) / p).string();
   };
@@ -224,10 +223,10 @@ void read_mesh_options(MapReader& r, scenes::MeshFileOptions& m, const std::stri
 }
 
 scenes::SceneSpec parse_scene_document(const YAML::Node& root, const std::string& source) {
-  if (!root || root.IsNull()) throw ConfigError(source, 0, "", "expected a YAML map of scene fields, got an empty document");
+  if (!root || root.IsNull()) throw core::ConfigError(source, 0, "", "expected a YAML map of scene fields, got an empty document");
   scenes::SceneSpec spec;
   spec.warehouse = scenes::WarehouseParams{};
-  MapReader r(source, root, "");
+  core::MapReader r(source, root, "");
   const fs::path parent = fs::path(source).parent_path();
   detail::read_scene_block(r, spec, fs::exists(source) ? parent.string() : "");
   return spec;
@@ -238,7 +237,7 @@ auto with_yaml_errors(const std::string& source, F&& f) {
   try {
     return f();
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
+    throw core::ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
   }
 }
 
@@ -256,7 +255,7 @@ double metres_per_unit(const std::string& unit) {
 
 namespace detail {
 
-void read_scene_block(MapReader& r, scenes::SceneSpec& spec, const std::string& base_dir) {
+void read_scene_block(core::MapReader& r, scenes::SceneSpec& spec, const std::string& base_dir) {
   if (r.has("preset") && r.has("path")) r.fail("path", "expected either preset or path, not both");
   // Read last into the spec, whatever the block resets: the position belongs to this block's scene.
   std::optional<Eigen::Vector3d> robot_xyz_m;
@@ -304,7 +303,7 @@ void read_scene_block(MapReader& r, scenes::SceneSpec& spec, const std::string& 
 scenes::SceneSpec preset_scene(const std::string& name) {
   const char* text = scenes::preset_yaml(name);
   if (!text) {
-    throw ConfigError(name, 0, "", "expected a preset name (one of " + joined(scenes::preset_names()) +
+    throw core::ConfigError(name, 0, "", "expected a preset name (one of " + joined(scenes::preset_names()) +
                                        "), a SCENE.yaml or a mesh file");
   }
   const std::string source = "scenes/presets/" + name + ".yaml";
@@ -318,7 +317,7 @@ scenes::SceneSpec parse_scene_yaml(const std::string& yaml_text, const std::stri
 }
 
 scenes::SceneSpec load_scene_yaml(const std::string& path) {
-  return parse_scene_yaml(detail::read_text_file(path, "scene file"), path);
+  return parse_scene_yaml(core::read_text_file(path, "scene file"), path);
 }
 
 scenes::SceneSpec scene_spec_from_argument(const std::string& argument) {

@@ -9,7 +9,7 @@
 #include <iostream>
 #include <mutex>
 
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/experiment_runner.hpp"
 #include "granary/eval/report.hpp"
 #include "granary/eval/results_store.hpp"
@@ -63,9 +63,9 @@ class Progress {
 }  // namespace
 
 SweepRunSummary run_sweep(const SweepSpec& spec, const std::string& dir, const SweepOptions& options) {
-  if (options.jobs < 1) throw ConfigError("--jobs", 0, "", "expected at least 1");
+  if (options.jobs < 1) throw core::ConfigError("--jobs", 0, "", "expected at least 1");
   if (options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count) {
-    throw ConfigError("--shard", 0, "", "expected I/N with 1 <= I <= N");
+    throw core::ConfigError("--shard", 0, "", "expected I/N with 1 <= I <= N");
   }
   const std::vector<SweepTrial> all = spec.trials();
   std::vector<const SweepTrial*> mine;
@@ -77,14 +77,14 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const std::string& dir, const S
   const fs::path db_path = fs::path(dir) / "results.sqlite";
   const bool existed = fs::exists(db_path);
   if (existed && !options.resume) {
-    throw ConfigError(db_path.string(), 0, "", "a results store is already here (pass --resume to complete it, or another --out)");
+    throw core::ConfigError(db_path.string(), 0, "", "a results store is already here (pass --resume to complete it, or another --out)");
   }
   fs::create_directories(dir);
   ResultsStore store(db_path.string(), true);
   const std::string fingerprint = spec.fingerprint();
   const std::string stored = store.meta("fingerprint");
   if (!stored.empty() && stored != fingerprint) {
-    throw ConfigError(db_path.string(), 0, "", "was made by another sweep spec (its trials differ from " + spec.source + "'s)");
+    throw core::ConfigError(db_path.string(), 0, "", "was made by another sweep spec (its trials differ from " + spec.source + "'s)");
   }
   store.set_meta("fingerprint", fingerprint);
   store.set_meta("name", spec.name);

@@ -5,16 +5,14 @@
 #include <functional>
 #include <sstream>
 
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/sweep.hpp"
 #include "granary/sim/random.hpp"
-#include "yaml_reader.hpp"
+#include "granary/core/config_reader.hpp"
 
 namespace granary::eval {
 namespace {
 
-using detail::child_map;
-using detail::MapReader;
 
 std::string emitted(const YAML::Node& n) {
   YAML::Emitter e;
@@ -31,7 +29,7 @@ std::vector<std::string> split_path(const std::string& dotted) {
 
 // Sets the node at a dotted path ("pipeline.registration.max_iterations", "sensors.1.xyz_m"),
 // creating maps on the way. A number segment indexes a list.
-void set_path(YAML::Node root, const std::vector<std::string>& parts, const YAML::Node& value, MapReader& spec,
+void set_path(YAML::Node root, const std::vector<std::string>& parts, const YAML::Node& value, core::MapReader& spec,
               const std::string& field) {
   YAML::Node node = root;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
@@ -86,7 +84,7 @@ std::vector<SweepTrial> SweepSpec::trials() const {
   for (std::size_t c = 0; c < cells.size(); ++c) {
     YAML::Node doc = YAML::Load(base_yaml);
     for (const auto& [field, value] : cells[c].values) {
-      MapReader dummy(source, YAML::Node(YAML::NodeType::Map), "");
+      core::MapReader dummy(source, YAML::Node(YAML::NodeType::Map), "");
       set_path(doc, split_path(field), value, dummy, field);
     }
     YAML::Emitter e;
@@ -110,7 +108,7 @@ std::string SweepSpec::fingerprint() const {
   std::string text = base_yaml;
   for (const auto& c : cells) text += "\n" + c.label();
   for (auto s : seeds) text += " " + std::to_string(s);
-  return std::to_string(sim::stream_id(text));
+  return std::to_string(core::stream_id(text));
 }
 
 SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& source, const std::string& base_dir) {
@@ -118,13 +116,13 @@ SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& sour
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
+    throw core::ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
   }
-  if (!root || !root.IsMap()) throw ConfigError(source, 0, "", "expected a map with name, experiment, seeds and grid or random");
+  if (!root || !root.IsMap()) throw core::ConfigError(source, 0, "", "expected a map with name, experiment, seeds and grid or random");
   SweepSpec spec;
   spec.source = source;
   try {
-    MapReader r(source, root, "");
+    core::MapReader r(source, root, "");
     spec.name = r.text("name", std::filesystem::path(source).stem().string());
     const std::string experiment = r.text("experiment", "default");
     std::string base_text;
@@ -193,15 +191,15 @@ SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& sour
         spec.cells = std::move(next);
       }
     } else if (random) {
-      MapReader rr = child_map(r, "random");
+      core::MapReader rr = core::child_map(r, "random");
       const int samples = rr.integer("samples", 10, 1);
       const auto seed = static_cast<std::uint64_t>(rr.integer("seed", 1, 0));
       if (!rr.has("fields")) rr.fail("fields", "expected a map of field -> {min, max}");
-      MapReader fields = child_map(rr, "fields");
+      core::MapReader fields = core::child_map(rr, "fields");
       std::vector<std::tuple<std::string, double, double>> ranges;
       for (const auto& kv : rr.node("fields")) {
         const std::string field = kv.first.Scalar();
-        MapReader f = child_map(fields, field);
+        core::MapReader f = core::child_map(fields, field);
         const double lo = f.number("min", 0.0);
         const double hi = f.number("max", 0.0);
         if (!(hi > lo)) f.fail("max", "expected max > min");
@@ -215,7 +213,7 @@ SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& sour
         SweepCell c;
         for (std::size_t f = 0; f < ranges.size(); ++f) {
           const auto& [field, lo, hi] = ranges[f];
-          const double u = sim::uniform01(sim::derive_seed(seed, sim::stream_id(field)), static_cast<std::uint64_t>(i));
+          const double u = core::uniform01(core::derive_seed(seed, core::stream_id(field)), static_cast<std::uint64_t>(i));
           c.values.emplace_back(field, YAML::Node(lo + (hi - lo) * u));
         }
         spec.cells.push_back(c);
@@ -226,14 +224,14 @@ SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& sour
     }
     r.reject_unknown();
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
+    throw core::ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
   }
   spec.trials();  // validates every cell's experiment now, before anything runs
   return spec;
 }
 
 SweepSpec load_sweep_spec(const std::string& path) {
-  return parse_sweep_spec(detail::read_text_file(path, "sweep spec"), path, std::filesystem::path(path).parent_path().string());
+  return parse_sweep_spec(core::read_text_file(path, "sweep spec"), path, std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace granary::eval

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 
 namespace granary::eval {
 namespace {
@@ -47,7 +47,7 @@ double quantile(std::vector<double> v, double p) {
 
 SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& success) {
   const fs::path db = fs::path(dir) / "results.sqlite";
-  if (!fs::is_regular_file(db)) throw ConfigError(db.string(), 0, "", "no results store here (run granary sweep --out " + dir + ")");
+  if (!fs::is_regular_file(db)) throw core::ConfigError(db.string(), 0, "", "no results store here (run granary sweep --out " + dir + ")");
   ResultsStore store(db.string(), false);
   SweepSummary s;
   s.name = store.meta("name");
@@ -59,7 +59,7 @@ SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& suc
   s.trials_finished = trials.size();
   for (const auto& t : trials) s.trials_failed += t.status != "ok";
   if (trials.empty()) {
-    throw ConfigError(db.string(), 0, "", "holds no finished trial yet (0 of " + std::to_string(s.trials_total) + ")");
+    throw core::ConfigError(db.string(), 0, "", "holds no finished trial yet (0 of " + std::to_string(s.trials_total) + ")");
   }
   std::map<int, std::string> params;
   for (const auto& t : trials) params[t.cell] = t.params;

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "png_image.hpp"
+#include "granary/core/png_image.hpp"
 
 namespace granary::eval {
 
@@ -35,7 +35,7 @@ void write_top_view_png(const std::string& path, const registration::Cloud& clou
   if (max_x < min_x) min_x = max_x = min_y = max_y = 0.0;  // nothing to draw: a blank image
   const int width = std::max(1, static_cast<int>(std::ceil((max_x - min_x) / s.metres_per_pixel)) + 1);
   const int height = std::max(1, static_cast<int>(std::ceil((max_y - min_y) / s.metres_per_pixel)) + 1);
-  detail::RgbImage image(width, height, 255);
+  core::RgbImage image(width, height, 255);
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const auto& p = cloud[i];
     if (p.z > s.max_z_m || std::abs(p.x) > s.half_extent_m || std::abs(p.y) > s.half_extent_m) continue;
@@ -46,7 +46,7 @@ void write_top_view_png(const std::string& path, const registration::Cloud& clou
     const int y = height - 1 - static_cast<int>(std::lround((p.y - min_y) / s.metres_per_pixel));
     image.set(x, y, colour);
   }
-  detail::write_png(path, image);
+  core::write_png(path, image);
 }
 
 }  // namespace granary::eval

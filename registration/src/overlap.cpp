@@ -3,19 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include "granary/core/units.hpp"
 
 namespace granary::registration {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 
 void FootprintSettings::validate() const {
-  if (!(azimuth_bin_rad > 0.0 && azimuth_bin_rad <= kPi / 4)) {
+  if (!(azimuth_bin_rad > 0.0 && azimuth_bin_rad <= core::kPi / 4)) {
     throw std::invalid_argument("azimuth_bin_deg: expected a bin in (0, 45] deg");
   }
-  if (!(angular_margin_rad >= 0.0 && angular_margin_rad < kPi / 4)) {
+  if (!(angular_margin_rad >= 0.0 && angular_margin_rad < core::kPi / 4)) {
     throw std::invalid_argument("angular_margin_deg: expected a margin in [0, 45) deg");
   }
   if (!(range_margin_m >= 0.0) || !std::isfinite(range_margin_m)) {
@@ -27,7 +27,7 @@ SensorFootprint SensorFootprint::from_cloud(const Cloud& cloud_sensor, const Foo
   settings.validate();
   SensorFootprint fp;
   fp.settings_ = settings;
-  fp.bins_.resize(static_cast<std::size_t>(std::ceil(2 * kPi / settings.azimuth_bin_rad)));
+  fp.bins_.resize(static_cast<std::size_t>(std::ceil(2 * core::kPi / settings.azimuth_bin_rad)));
   const double bin_count = static_cast<double>(fp.bins_.size());
   for (const auto& p : cloud_sensor) {
     const double range = std::sqrt(double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z);
@@ -35,7 +35,7 @@ SensorFootprint SensorFootprint::from_cloud(const Cloud& cloud_sensor, const Foo
     const double azimuth = std::atan2(double(p.y), double(p.x));
     const double elevation = std::asin(std::clamp(double(p.z) / range, -1.0, 1.0));
     const auto index = static_cast<std::size_t>(
-        std::min(bin_count - 1, std::floor((azimuth + kPi) / settings.azimuth_bin_rad)));
+        std::min(bin_count - 1, std::floor((azimuth + core::kPi) / settings.azimuth_bin_rad)));
     Bin& bin = fp.bins_[index];
     if (!bin.occupied) {
       bin = {true, elevation, elevation, range};
@@ -58,9 +58,9 @@ bool SensorFootprint::sees(const Eigen::Vector3d& p_sensor) const {
   const long count = static_cast<long>(bins_.size());
   // The angular margin in azimuth widens as the point nears the sensor's pole.
   const double cos_elevation = std::max(std::cos(elevation), 1e-3);
-  const double azimuth_margin = std::min(kPi, settings_.angular_margin_rad / cos_elevation);
-  const long first = static_cast<long>(std::floor((azimuth - azimuth_margin + kPi) / settings_.azimuth_bin_rad));
-  const long last = static_cast<long>(std::floor((azimuth + azimuth_margin + kPi) / settings_.azimuth_bin_rad));
+  const double azimuth_margin = std::min(core::kPi, settings_.angular_margin_rad / cos_elevation);
+  const long first = static_cast<long>(std::floor((azimuth - azimuth_margin + core::kPi) / settings_.azimuth_bin_rad));
+  const long last = static_cast<long>(std::floor((azimuth + azimuth_margin + core::kPi) / settings_.azimuth_bin_rad));
   for (long i = first; i <= std::min(last, first + count - 1); ++i) {
     const Bin& bin = bins_[static_cast<std::size_t>(((i % count) + count) % count)];
     if (!bin.occupied) continue;

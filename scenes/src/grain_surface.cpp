@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include "granary/core/units.hpp"
 
 namespace granary::scenes {
 namespace {
@@ -68,7 +69,7 @@ double GrainPile::base_radius_m() const { return height_m / std::tan(repose_angl
 
 double GrainPile::volume_m3() const {
   const double r = base_radius_m();
-  return M_PI * r * r * height_m / 3.0;
+  return core::kPi * r * r * height_m / 3.0;
 }
 
 GrainHeight grain_height(const GrainSurfaceParams& p, const Eigen::Vector2d& xy) {
@@ -97,7 +98,7 @@ GrainHeight grain_height(const GrainSurfaceParams& p, const Eigen::Vector2d& xy)
       const double d = distance_to_segment(xy, track.start_xy_m + offset, track.end_xy_m + offset);
       if (d < track.rut_width_m / 2) {
         // A rounded rut: full depth on its centre line, none at its edges.
-        out.z_m -= track.depth_m * 0.5 * (1.0 + std::cos(2.0 * M_PI * d / track.rut_width_m));
+        out.z_m -= track.depth_m * 0.5 * (1.0 + std::cos(2.0 * core::kPi * d / track.rut_width_m));
         out.instance = instance;
       }
     }
@@ -113,8 +114,8 @@ void validate_grain_surface(const GrainSurfaceParams& p, const Eigen::Vector2d& 
   require(p.undulation_amplitude_m >= 0.0 && p.undulation_amplitude_m < 5.0, "grain.undulation_amplitude_m",
           "an amplitude in [0, 5) m");
   require(p.undulation_wavelength_m > 0.0, "grain.undulation_wavelength_m", "a positive wavelength");
-  const double min_angle = 10.0 * M_PI / 180.0;
-  const double max_angle = 45.0 * M_PI / 180.0;
+  const double min_angle = 10.0 * core::kPi / 180.0;
+  const double max_angle = 45.0 * core::kPi / 180.0;
   for (const auto& pile : p.piles) {
     require(pile.height_m > 0.0, "grain.piles.height_m", "a positive height");
     require(pile.repose_angle_rad >= min_angle && pile.repose_angle_rad <= max_angle,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include "granary/core/units.hpp"
 
 namespace granary::scenes {
 
@@ -71,7 +72,7 @@ void add_cylinder(Scene& scene, const Eigen::Vector3d& start, const Eigen::Vecto
   std::vector<Eigen::Vector3d> ring0;
   std::vector<Eigen::Vector3d> ring1;
   for (int i = 0; i < segments; ++i) {
-    const double phi = 2.0 * M_PI * i / segments;
+    const double phi = 2.0 * core::kPi * i / segments;
     const Eigen::Vector3d r = radius_m * (std::cos(phi) * u + std::sin(phi) * v);
     ring0.push_back(start + r);
     ring1.push_back(end + r);

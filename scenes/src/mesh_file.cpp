@@ -4,6 +4,8 @@
 
 #include "granary/scenes/mesh_file.hpp"
 
+#include "granary/core/file_name.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <atomic>
@@ -20,12 +22,6 @@ namespace {
 
 using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<MeshTraits>;
 namespace fs = std::filesystem;
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 struct Triangle {
   std::array<Eigen::Vector3d, 3> v;
@@ -250,7 +246,7 @@ std::map<SemanticClass, double> area_per_class(const Scene& scene) {
 
 LoadedMesh load_mesh_file(const MeshFileOptions& options) {
   const std::string& path = options.path;
-  const std::string ext = lower_extension(path);
+  const std::string ext = core::lower_extension(path);
   if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".off") {
     throw SceneFileError(path, "expected a mesh file ending in .obj, .ply, .stl or .off");
   }
@@ -492,7 +488,7 @@ void write_label_file(const Scene& scene, const std::string& path) {
 }
 
 std::vector<std::string> write_scene_mesh(const Scene& scene, const std::string& path) {
-  const std::string ext = lower_extension(path);
+  const std::string ext = core::lower_extension(path);
   if (ext != ".obj" && ext != ".ply") throw SceneFileError(path, "expected an output file ending in .obj or .ply");
   std::vector<int> source_face;
   Mesh mesh = welded(scene, &source_face);

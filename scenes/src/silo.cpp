@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "granary/scenes/mesh_builder.hpp"
+#include "granary/core/units.hpp"
 
 namespace granary::scenes {
 namespace {
@@ -24,7 +25,7 @@ void SiloParams::validate() const {
   require(roof_height_m >= 0.0 && roof_height_m <= 100.0, "roof_height_m", "a rise in [0, 100] m");
   require(hopper_depth_m > 0.0 && hopper_depth_m <= 100.0, "hopper_depth_m", "a depth in (0, 100] m");
   require(outlet_radius_m > 0.0 && outlet_radius_m < radius_m, "outlet_radius_m", "a radius below radius_m");
-  require(repose_angle_rad >= 10.0 * M_PI / 180 && repose_angle_rad <= 45.0 * M_PI / 180, "repose_angle_deg",
+  require(repose_angle_rad >= 10.0 * core::kPi / 180 && repose_angle_rad <= 45.0 * core::kPi / 180, "repose_angle_deg",
           "an angle of repose in [10, 45] deg");
   require(std::abs(surface_cone_height_m) <= radius_m * std::tan(repose_angle_rad) &&
               surface_cone_height_m < wall_height_m - 1.0 && -surface_cone_height_m <= depth_below_m,
@@ -41,7 +42,7 @@ Scene make_silo(const SiloParams& p) {
   const int n = p.segments;
   const double R = p.radius_m;
   auto ring = [&](double radius, double z, int i) {
-    const double phi = 2.0 * M_PI * (i % n) / n;
+    const double phi = 2.0 * core::kPi * (i % n) / n;
     return Eigen::Vector3d(radius * std::cos(phi), radius * std::sin(phi), z);
   };
   const double z_top = p.wall_height_m;
@@ -121,7 +122,7 @@ Scene make_silo(const SiloParams& p) {
   // Temperature cables at uneven azimuths, so that no rotation about the axis maps them onto
   // each other; they end 0.5 m above the grain.
   for (int i = 0; i < p.cables; ++i) {
-    const double phi = 2.0 * M_PI * (i + 0.15 * i * i) / std::max(1, p.cables) + 0.4;
+    const double phi = 2.0 * core::kPi * (i + 0.15 * i * i) / std::max(1, p.cables) + 0.4;
     const Eigen::Vector3d xy(0.5 * R * std::cos(phi), 0.5 * R * std::sin(phi), 0.0);
     add_cylinder(scene, xy + Eigen::Vector3d(0, 0, grain_z(0.5 * R) + 0.5), xy + Eigen::Vector3d(0, 0, z_top), p.cable_radius_m,
                  12, SemanticClass::kEquipment, i);

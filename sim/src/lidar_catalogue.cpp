@@ -8,12 +8,12 @@
 #include <sstream>
 
 #include "granary/scenes/semantic_class.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 
 namespace granary::sim {
 namespace {
 
-void read_physics(MapReader& f, LidarPhysics& p) {
+void read_physics(core::MapReader& f, LidarPhysics& p) {
   p.min_range_m = f.non_negative("min_range_m", p.min_range_m);
   p.max_range_m = f.positive("max_range_m", p.max_range_m);
   p.max_range_reflectivity = f.number("max_range_reflectivity", p.max_range_reflectivity, 1e-6, 1.0,
@@ -22,11 +22,11 @@ void read_physics(MapReader& f, LidarPhysics& p) {
   p.range_noise_sigma_m = f.non_negative("range_noise_sigma_m", p.range_noise_sigma_m);
   p.range_noise_per_m = f.non_negative("range_noise_per_m", p.range_noise_per_m);
   p.angular_jitter_sigma_rad =
-      deg_to_rad(f.non_negative("angular_jitter_sigma_deg", rad_to_deg(p.angular_jitter_sigma_rad)));
+      core::deg_to_rad(f.non_negative("angular_jitter_sigma_deg", core::rad_to_deg(p.angular_jitter_sigma_rad)));
   p.dropout = f.boolean("dropout", p.dropout);
   if (f.has("reflectivity")) {
     const YAML::Node n = f.node("reflectivity");
-    MapReader r(f.file(), n, f.field("reflectivity"));
+    core::MapReader r(f.file(), n, f.field("reflectivity"));
     if (!n.IsMap()) r.fail_at(n, f.field("reflectivity"), "expected a map of semantic class: reflectivity");
     for (const auto& kv : n) {
       const auto c = scenes::semantic_class_from_string(kv.first.Scalar());
@@ -35,7 +35,7 @@ void read_physics(MapReader& f, LidarPhysics& p) {
           r.number(kv.first.Scalar(), 0.0, 0.0, 1.0, "a reflectivity in [0, 1]");
     }
   }
-  p.beam_divergence_rad = deg_to_rad(f.non_negative("beam_divergence_deg", rad_to_deg(p.beam_divergence_rad)));
+  p.beam_divergence_rad = core::deg_to_rad(f.non_negative("beam_divergence_deg", core::rad_to_deg(p.beam_divergence_rad)));
   p.divergence_subrays = f.integer("divergence_subrays", p.divergence_subrays, 2, 16);
   const std::string rule = f.text("return_rule", to_string(p.return_rule));
   if (rule == "first") p.return_rule = ReturnRule::kFirst;
@@ -49,7 +49,7 @@ void read_physics(MapReader& f, LidarPhysics& p) {
 }
 
 // Runs validate(), turning "NAME.FIELD: expected ..." into a ConfigError at `f`.
-void validated_model(const MapReader& f, const LidarModel& m) {
+void validated_model(const core::MapReader& f, const LidarModel& m) {
   try {
     m.validate();
   } catch (const std::invalid_argument& e) {
@@ -62,7 +62,7 @@ void validated_model(const MapReader& f, const LidarModel& m) {
 
 TablePattern read_pattern_csv(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, "", "expected a readable pattern CSV (time_s, azimuth_deg, zenith_deg)");
+  if (!in) throw core::ConfigError(path, 0, "", "expected a readable pattern CSV (time_s, azimuth_deg, zenith_deg)");
   TablePattern t;
   std::string line;
   int number = 0;
@@ -73,26 +73,26 @@ TablePattern read_pattern_csv(const std::string& path) {
     double time = 0, azimuth_deg = 0, zenith_deg = 0;
     if (!(fields >> time)) {
       if (number == 1 || line.find_first_not_of(" \t\r") == std::string::npos) continue;  // header, blank
-      throw ConfigError(path, number, "time_s", "expected a number in the first column");
+      throw core::ConfigError(path, number, "time_s", "expected a number in the first column");
     }
     if (!(fields >> azimuth_deg >> zenith_deg) || !std::isfinite(time) || time < 0) {
-      throw ConfigError(path, number, "", "expected time_s >= 0, azimuth_deg, zenith_deg[, ring]");
+      throw core::ConfigError(path, number, "", "expected time_s >= 0, azimuth_deg, zenith_deg[, ring]");
     }
     double ring = 0;
     if (!(fields >> ring)) ring = 0;
-    if (ring < 0 || ring > 65535) throw ConfigError(path, number, "ring", "expected an integer in [0, 65535]");
-    const double a = deg_to_rad(azimuth_deg);
-    const double z = deg_to_rad(zenith_deg);
+    if (ring < 0 || ring > 65535) throw core::ConfigError(path, number, "ring", "expected an integer in [0, 65535]");
+    const double a = core::deg_to_rad(azimuth_deg);
+    const double z = core::deg_to_rad(zenith_deg);
     t.time_s.push_back(static_cast<float>(time));
     t.directions.emplace_back(static_cast<float>(std::sin(z) * std::cos(a)),
                               static_cast<float>(std::sin(z) * std::sin(a)), static_cast<float>(std::cos(z)));
     t.rings.push_back(static_cast<std::uint16_t>(ring));
   }
-  if (t.directions.empty()) throw ConfigError(path, 0, "", "expected at least one beam line");
+  if (t.directions.empty()) throw core::ConfigError(path, 0, "", "expected at least one beam line");
   return t;
 }
 
-LidarModel read_model(MapReader& f, const std::string& name, const std::string& base_dir) {
+LidarModel read_model(core::MapReader& f, const std::string& name, const std::string& base_dir) {
   LidarModel m;
   m.name = name;
   const std::string density = f.text("density", "sparse");
@@ -102,15 +102,15 @@ LidarModel read_model(MapReader& f, const std::string& name, const std::string& 
   if (pattern == "spinning") {
     m.pattern = ScanPattern::kSpinning;
     if (f.has("elevations_deg")) {
-      for (double e : f.numbers("elevations_deg", 0)) m.spinning.elevations_rad.push_back(deg_to_rad(e));
+      for (double e : f.numbers("elevations_deg", 0)) m.spinning.elevations_rad.push_back(core::deg_to_rad(e));
     } else {
-      MapReader u(f.file(), f.node("elevations_from"), f.field("elevations_from"));
+      core::MapReader u(f.file(), f.node("elevations_from"), f.field("elevations_from"));
       const double lo = u.number("min_deg", 0, -89.9, 89.9, "an angle in (-90, 90)");
       const double hi = u.number("max_deg", 0, -89.9, 89.9, "an angle in (-90, 90)");
       const int count = u.integer("count", 0, 2, 65535);
       if (!(hi > lo) || count == 0) u.fail("max_deg", "expected min_deg < max_deg and a count of at least 2");
       u.reject_unknown();
-      for (int i = 0; i < count; ++i) m.spinning.elevations_rad.push_back(deg_to_rad(lo + (hi - lo) * i / (count - 1)));
+      for (int i = 0; i < count; ++i) m.spinning.elevations_rad.push_back(core::deg_to_rad(lo + (hi - lo) * i / (count - 1)));
     }
     m.spinning.columns = f.integer("columns", m.spinning.columns, 1, 1 << 20);
     m.spinning.period_s = f.positive("period_s", m.spinning.period_s);
@@ -119,13 +119,13 @@ LidarModel read_model(MapReader& f, const std::string& name, const std::string& 
     const YAML::Node prisms = f.node("prisms");
     if (!prisms.IsSequence() || prisms.size() != 2) f.fail("prisms", "expected a list of two prisms");
     for (int i = 0; i < 2; ++i) {
-      MapReader p(f.file(), prisms[i], f.field("prisms") + "[" + std::to_string(i) + "]");
+      core::MapReader p(f.file(), prisms[i], f.field("prisms") + "[" + std::to_string(i) + "]");
       RisleyPrism& prism = i == 0 ? m.risley.prism1 : m.risley.prism2;
-      prism.deviation_rad = deg_to_rad(p.non_negative("deviation_deg", 0.0));
-      prism.wedge_angle_rad = deg_to_rad(p.non_negative("wedge_angle_deg", 0.0));
+      prism.deviation_rad = core::deg_to_rad(p.non_negative("deviation_deg", 0.0));
+      prism.wedge_angle_rad = core::deg_to_rad(p.non_negative("wedge_angle_deg", 0.0));
       prism.refractive_index = p.number("refractive_index", 1.5, 1.0, 4.0, "an index in [1, 4]");
       prism.rate_hz = p.number("rate_hz", 0.0, -1e5, 1e5, "a rate in Hz");
-      prism.phase_rad = deg_to_rad(p.number("phase_deg", 0.0, -360, 360, "an angle in [-360, 360]"));
+      prism.phase_rad = core::deg_to_rad(p.number("phase_deg", 0.0, -360, 360, "an angle in [-360, 360]"));
       if (prism.deviation_rad == 0.0 && prism.wedge_angle_rad == 0.0) {
         p.fail("deviation_deg", "expected deviation_deg, or wedge_angle_deg with refractive_index");
       }
@@ -142,8 +142,8 @@ LidarModel read_model(MapReader& f, const std::string& name, const std::string& 
         if (!list[i].IsSequence() || list[i].size() != 2) {
           f.fail_at(list[i], f.field("emitter_offsets_deg") + "[" + std::to_string(i) + "]", "expected [h_deg, v_deg]");
         }
-        m.risley.emitter_offsets_rad.emplace_back(deg_to_rad(list[i][0].as<double>()),
-                                                  deg_to_rad(list[i][1].as<double>()));
+        m.risley.emitter_offsets_rad.emplace_back(core::deg_to_rad(list[i][0].as<double>()),
+                                                  core::deg_to_rad(list[i][1].as<double>()));
       }
     }
     m.risley.point_rate_hz = f.positive("point_rate_hz", m.risley.point_rate_hz);
@@ -158,7 +158,7 @@ LidarModel read_model(MapReader& f, const std::string& name, const std::string& 
   } else {
     f.fail("pattern", "expected spinning, risley or table, got '" + pattern + "'");
   }
-  MapReader physics(f.file(), f.node("physics"), f.field("physics"));
+  core::MapReader physics(f.file(), f.node("physics"), f.field("physics"));
   read_physics(physics, m.physics);
   physics.reject_unknown();
   return m;
@@ -168,7 +168,7 @@ YAML::Node load_yaml(const std::string& text, const std::string& file) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "expected valid YAML: " + e.msg);
+    throw core::ConfigError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "expected valid YAML: " + e.msg);
   }
 }
 
@@ -193,13 +193,13 @@ std::optional<LidarModel> lidar_model_by_name(const std::string& name) {
   const YAML::Node& root = catalogue();
   if (name.empty() || !root[name]) return std::nullopt;
   try {
-    MapReader f("sim/catalogue/lidars.yaml", root[name], name);
+    core::MapReader f("sim/catalogue/lidars.yaml", root[name], name);
     LidarModel m = read_model(f, name, ".");
     f.reject_unknown();
     validated_model(f, m);
     return m;
   } catch (const YAML::Exception& e) {
-    throw ConfigError("sim/catalogue/lidars.yaml", e.mark.line + 1, name, "expected a valid entry: " + e.msg);
+    throw core::ConfigError("sim/catalogue/lidars.yaml", e.mark.line + 1, name, "expected a valid entry: " + e.msg);
   }
 }
 
@@ -215,19 +215,19 @@ LidarModel load_lidar_model(const std::string& path) {
     return m;
   }
   std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, "", "expected a readable LiDAR model file");
+  if (!in) throw core::ConfigError(path, 0, "", "expected a readable LiDAR model file");
   std::stringstream text;
   text << in.rdbuf();
   const YAML::Node root = load_yaml(text.str(), path);
   try {
-    MapReader f(path, root, "");
+    core::MapReader f(path, root, "");
     const std::string name = f.text("name", stem);
     LidarModel m = read_model(f, name, std::filesystem::path(path).parent_path().string());
     f.reject_unknown();
     validated_model(f, m);
     return m;
   } catch (const YAML::Exception& e) {
-    throw ConfigError(path, e.mark.line + 1, "", "expected a LiDAR model map: " + e.msg);
+    throw core::ConfigError(path, e.mark.line + 1, "", "expected a LiDAR model map: " + e.msg);
   }
 }
 
@@ -241,13 +241,13 @@ LidarModel resolve_lidar_model(const std::string& name_or_path, const std::strin
   }
   std::string names;
   for (const auto& n : lidar_model_names()) names += (names.empty() ? "" : ", ") + n;
-  throw ConfigError(file, line, field,
+  throw core::ConfigError(file, line, field,
                     "expected one of " + names + ", or a model .yaml / pattern .csv path, got '" + name_or_path + "'");
 }
 
 void apply_lidar_overrides(LidarModel& model, const YAML::Node& overrides, const std::string& file,
                            const std::string& field) {
-  MapReader f(file, overrides, field);
+  core::MapReader f(file, overrides, field);
   try {
     if (f.has("integration_time_s")) {
       const double t = f.positive("integration_time_s", 0.1);
@@ -262,7 +262,7 @@ void apply_lidar_overrides(LidarModel& model, const YAML::Node& overrides, const
     read_physics(f, model.physics);
     f.reject_unknown();
   } catch (const YAML::Exception& e) {
-    throw ConfigError(file, e.mark.line + 1, field, "expected a map of model overrides: " + e.msg);
+    throw core::ConfigError(file, e.mark.line + 1, field, "expected a map of model overrides: " + e.msg);
   }
   validated_model(f, model);
 }

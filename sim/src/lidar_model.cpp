@@ -9,7 +9,7 @@
 #include <immintrin.h>
 #endif
 
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 #include "packet_kernel.hpp"
 
 namespace granary::sim {
@@ -248,7 +248,7 @@ void LidarModel::validate() const {
     require(!spinning.elevations_rad.empty() && spinning.elevations_rad.size() <= 65535, name,
             "elevations_deg", "between 1 and 65535 lasers");
     for (double e : spinning.elevations_rad) {
-      require(std::abs(e) < kPi / 2, name, "elevations_deg", "angles strictly within (-90, 90)");
+      require(std::abs(e) < core::kPi / 2, name, "elevations_deg", "angles strictly within (-90, 90)");
     }
     require(spinning.columns > 0, name, "columns", "a positive number of firings per revolution");
     require(spinning.period_s > 0, name, "period_s", "a positive revolution period");
@@ -281,8 +281,8 @@ double LidarModel::frame_time_s() const {
 
 bool AzimuthWindow::contains(double azimuth_rad) const {
   if (full()) return true;
-  double a = std::fmod(azimuth_rad - min_rad, 2 * kPi);
-  if (a < 0) a += 2 * kPi;
+  double a = std::fmod(azimuth_rad - min_rad, 2 * core::kPi);
+  if (a < 0) a += 2 * core::kPi;
   return a <= max_rad - min_rad;
 }
 
@@ -293,8 +293,8 @@ Eigen::Vector3d risley_direction(const RisleyPattern& r, double d1, double d2, s
   const std::size_t emitters = r.emitter_offsets_rad.size();
   const double t = static_cast<double>(i / emitters) * emitters / r.point_rate_hz;
   const Eigen::Vector2d& e = r.emitter_offsets_rad[i % emitters];
-  const double a1 = 2 * kPi * r.prism1.rate_hz * t + r.prism1.phase_rad;
-  const double a2 = 2 * kPi * r.prism2.rate_hz * t + r.prism2.phase_rad;
+  const double a1 = 2 * core::kPi * r.prism1.rate_hz * t + r.prism1.phase_rad;
+  const double a2 = 2 * core::kPi * r.prism2.rate_hz * t + r.prism2.phase_rad;
   const double u = e.x() + d1 * std::cos(a1) + d2 * std::cos(a2);
   const double v = e.y() + d1 * std::sin(a1) + d2 * std::sin(a2);
   double c, sinc;
@@ -328,7 +328,7 @@ BeamGenerator::BeamGenerator(const LidarModel& model, const AzimuthWindow& windo
       return;
     }
     for (int c = 0; c < s.columns; ++c) {
-      const double azimuth = 2 * kPi * c / s.columns;
+      const double azimuth = 2 * core::kPi * c / s.columns;
       if (!window.contains(azimuth)) continue;
       columns_.push_back(c);
     }
@@ -342,8 +342,8 @@ BeamGenerator::BeamGenerator(const LidarModel& model, const AzimuthWindow& windo
     shot_dt_s_ = emitters_ / r.point_rate_hz;
     dev1_ = r.prism1.deviation();
     dev2_ = r.prism2.deviation();
-    const double w1 = 2 * kPi * r.prism1.rate_hz * shot_dt_s_;
-    const double w2 = 2 * kPi * r.prism2.rate_hz * shot_dt_s_;
+    const double w1 = 2 * core::kPi * r.prism1.rate_hz * shot_dt_s_;
+    const double w2 = 2 * core::kPi * r.prism2.rate_hz * shot_dt_s_;
     step1_ = {std::cos(w1), std::sin(w1)};
     step2_ = {std::cos(w2), std::sin(w2)};
     const auto n = static_cast<std::size_t>(std::llround(r.point_rate_hz * r.integration_time_s));
@@ -382,7 +382,7 @@ void BeamGenerator::generate(std::size_t first, int count, float* dx, float* dy,
       // The column's angle here, not in the constructor: a frame's trigonometry then runs in its
       // blocks, on every thread, instead of before them on one.
       const int c = columns_.empty() ? static_cast<int>(column) : columns_[column];
-      const double azimuth = 2 * kPi * c / m.spinning.columns;
+      const double azimuth = 2 * core::kPi * c / m.spinning.columns;
       const auto cc = static_cast<float>(std::cos(azimuth)), cs = static_cast<float>(std::sin(azimuth));
       const auto t = static_cast<float>(m.spinning.period_s * c / m.spinning.columns);
       (avx512_ ? spinning_column_avx512 : spinning_column_portable)(laser_cos_.data() + laser, laser_sin_.data() + laser,
@@ -422,8 +422,8 @@ void BeamGenerator::generate(std::size_t first, int count, float* dx, float* dy,
   std::size_t shot = first / emitters_;
   std::size_t emitter = first % emitters_;
   const double t0 = static_cast<double>(shot) * shot_dt_s_;
-  const double a1 = 2 * kPi * r.prism1.rate_hz * t0 + r.prism1.phase_rad;
-  const double a2 = 2 * kPi * r.prism2.rate_hz * t0 + r.prism2.phase_rad;
+  const double a1 = 2 * core::kPi * r.prism1.rate_hz * t0 + r.prism1.phase_rad;
+  const double a2 = 2 * core::kPi * r.prism2.rate_hz * t0 + r.prism2.phase_rad;
   PrismState st{std::cos(a1), std::sin(a1), std::cos(a2), std::sin(a2), shot, emitter};
   const RisleyPass1 pass1{emitter_x_.data(), emitter_y_.data(), emitters_, dev1_, dev2_, step1_.x(), step1_.y(),
                           step2_.x(), step2_.y(), shot_dt_s_};

@@ -1,6 +1,5 @@
 #include "granary/sim/lidar_simulator.hpp"
 
-#include <pcl/io/pcd_io.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -10,7 +9,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -18,6 +16,7 @@
 
 #include "granary/sim/random.hpp"
 #include "packet_physics.hpp"
+#include "granary/core/units.hpp"
 
 namespace granary::sim {
 namespace {
@@ -214,10 +213,10 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
   float hit_range[kPacket][kMaxSubrays], hit_cos[kPacket][kMaxSubrays];
   int hit_face[kPacket][kMaxSubrays];
   // The general path builds the block's points here, then copies them to their place.
-  thread_local std::vector<LidarPoint> staged;
+  thread_local std::vector<core::LidarPoint> staged;
   if (!s.single_echo) staged.resize(beams * static_cast<std::size_t>(s.echoes_per_beam));
-  LidarPoint* const out = staged.data();
-  LidarPoint* write = out;
+  core::LidarPoint* const out = staged.data();
+  core::LidarPoint* write = out;
   // The single-echo path keeps each packet's hits for the block and turns them into points after
   // the block is traced: the packets' physics are independent, so the core overlaps them.
   BlockHits hits{carve.take<float>(), carve.take<float>(),    carve.take<float>(),
@@ -287,7 +286,7 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
     for (int sub = 0; sub < s.subrays; ++sub) {
       float cphi = 0, sphi = 0;
       if (sub > 0) {
-        const double phi = 2 * 3.14159265358979323846 * (sub - 1) / (s.subrays - 1);
+        const double phi = 2 * core::kPi * (sub - 1) / (s.subrays - 1);
         cphi = static_cast<float>(std::cos(phi)) * s.cone_sin;
         sphi = static_cast<float>(std::sin(phi)) * s.cone_sin;
       }
@@ -354,7 +353,7 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
       for (int j = 0; j < count; ++j) {
         const Echo& e = echoes[j];
         float range = e.range_m;
-        LidarPoint& pt = *write;
+        core::LidarPoint& pt = *write;
         if (e.face < 0) {
           pt.intensity = static_cast<float>(p.dust_intensity);
           pt.label = kDustLabel;
@@ -393,7 +392,7 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
     return;
   }
   const auto count = static_cast<std::size_t>(write - out);
-  std::memcpy(static_cast<void*>(placer(count)), out, count * sizeof(LidarPoint));
+  std::memcpy(static_cast<void*>(placer(count)), out, count * sizeof(core::LidarPoint));
 }
 
 // A frame's blocks, in scan order.
@@ -435,10 +434,10 @@ struct BlockLayout {
 // takes one lock-free read of another thread's line and one exchange on its own.
 class BlockChain {
  public:
-  BlockChain(const BlockLayout& layout, LidarPoint* points, std::size_t echoes_per_beam)
+  BlockChain(const BlockLayout& layout, core::LidarPoint* points, std::size_t echoes_per_beam)
       : layout_(layout), blocks_(layout.blocks), echoes_(echoes_per_beam), points_(points), links_(new Link[blocks_]) {}
   // Where block b writes its `count` points; `in_place` tells written() which way it went.
-  LidarPoint* place(std::size_t b, std::size_t count, bool& in_place) {
+  core::LidarPoint* place(std::size_t b, std::size_t count, bool& in_place) {
     const std::size_t start = b == 0 ? 0 : links_[b - 1].end.load(std::memory_order_seq_cst);
     in_place = start != kUnknown;
     if (!in_place) {
@@ -484,7 +483,7 @@ class BlockChain {
       const std::size_t start = before.end.load(std::memory_order_acquire);
       if (start != slot(b)) {
         std::memmove(static_cast<void*>(points_ + start), points_ + slot(b),
-                     before.next_count * sizeof(LidarPoint));
+                     before.next_count * sizeof(core::LidarPoint));
       }
       links_[b].end.store(start + before.next_count, std::memory_order_seq_cst);
     }
@@ -492,7 +491,7 @@ class BlockChain {
   std::size_t slot(std::size_t b) const { return layout_.first(b) * echoes_; }
   const BlockLayout& layout_;
   std::size_t blocks_, echoes_;
-  LidarPoint* points_;
+  core::LidarPoint* points_;
   std::unique_ptr<Link[]> links_;
 };
 
@@ -500,14 +499,14 @@ class BlockChain {
 
 bool avx512_available() { return avx512_path_available(); }
 
-Scan simulate_scan(const RayCaster& caster, const scenes::Scene& scene, const ScanRequest& request) {
-  Scan scan;
+core::Scan simulate_scan(const RayCaster& caster, const scenes::Scene& scene, const ScanRequest& request) {
+  core::Scan scan;
   simulate_scan_into(caster, scene, request, scan);
   return scan;
 }
 
 void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/, const ScanRequest& request,
-                        Scan& scan) {
+                        core::Scan& scan) {
   const LidarModel& model = request.model;
   const BeamGenerator gen(model, request.window, request.simd == Simd::kAuto);  // validates the model
   const LidarPhysics& p = model.physics;
@@ -556,7 +555,7 @@ void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/,
       } context{&chain, b, false};
       const BlockPlacer placer{[](void* c, std::size_t count) {
                                  auto* x = static_cast<Context*>(c);
-                                 LidarPoint* at = x->chain->place(x->block, count, x->in_place);
+                                 core::LidarPoint* at = x->chain->place(x->block, count, x->in_place);
                                  return reinterpret_cast<unsigned char*>(at);
                                },
                                &context, chain.read_by_place(b)};
@@ -569,23 +568,6 @@ void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/,
   scan.width = static_cast<std::uint32_t>(size);
   scan.height = 1;
   scan.is_dense = true;
-}
-
-void write_scan_pcd(const std::string& path, const Scan& scan) {
-  if (scan.empty()) {
-    // PCL refuses to write an empty cloud, but an empty scan is a result worth keeping.
-    std::ofstream out(path);
-    out << pcl::PCDWriter::generateHeader(scan, 0) << "DATA ascii\n";
-    if (!out) throw std::runtime_error(path + ": cannot write PCD");
-    return;
-  }
-  if (pcl::io::savePCDFileBinary(path, scan) != 0) throw std::runtime_error(path + ": cannot write PCD");
-}
-
-Scan read_scan_pcd(const std::string& path) {
-  Scan scan;
-  if (pcl::io::loadPCDFile(path, scan) != 0) throw std::runtime_error(path + ": cannot read PCD");
-  return scan;
 }
 
 }  // namespace granary::sim

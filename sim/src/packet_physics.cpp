@@ -62,8 +62,8 @@ void packet_physics(const ScanSetup& s, const PacketLanes& block, int at, const 
 // The returning beams' points, in beam order, at write .. end. Every beam up to the last return
 // writes its point and only a returning one advances: a lost beam's point (face 0, range 0,
 // signal 0) is written over by the next returning one.
-void write_points(const ScanSetup& s, const PacketLanes& block, const BlockReturns& in, LidarPoint* write,
-                  const LidarPoint* end) {
+void write_points(const ScanSetup& s, const PacketLanes& block, const BlockReturns& in, core::LidarPoint* write,
+                  const core::LidarPoint* end) {
   const float* dx = block.dx;
   const float* dy = block.dy;
   const float* dz = block.dz;
@@ -107,8 +107,8 @@ void write_points(const ScanSetup& s, const PacketLanes& block, const BlockRetur
 #else
   for (int k = 0; k < block.n && write != end; ++k) {
     const FaceRecord& f = s.faces[in.face[k]];
-    LidarPoint& pt = *write;
-    pt = LidarPoint{};  // zero padding, as the vector paths write it
+    core::LidarPoint& pt = *write;
+    pt = core::LidarPoint{};  // zero padding, as the vector paths write it
     pt.x = in.range[k] * dx[k];
     pt.y = in.range[k] * dy[k];
     pt.z = in.range[k] * dz[k];
@@ -131,15 +131,15 @@ void single_echo_points(const ScanSetup& s, const PacketLanes& block, const Bloc
   for (int at = 0; at < block.n; at += kPacket) packet_physics(s, block, at, returns);
   std::size_t count = 0;
   for (int k = 0; k < block.n; ++k) count += static_cast<std::size_t>(returns.advance[k]);
-  auto* write = reinterpret_cast<LidarPoint*>(placer(count));
+  auto* write = reinterpret_cast<core::LidarPoint*>(placer(count));
   write_points(s, block, returns, write, write + count);
 }
 
 // The layouts the AVX-512 path writes and reads by offset (packet_kernel.hpp).
 static_assert(kNoHit == RTC_INVALID_GEOMETRY_ID && kQuantileCells == kNormalCells);
-static_assert(sizeof(LidarPoint) == kPointBytes && offsetof(LidarPoint, intensity) == 12 &&
-              offsetof(LidarPoint, ring) == 16 && offsetof(LidarPoint, time) == 20 &&
-              offsetof(LidarPoint, label) == 24 && offsetof(LidarPoint, plane_id) == 28);
+static_assert(sizeof(core::LidarPoint) == kPointBytes && offsetof(core::LidarPoint, intensity) == 12 &&
+              offsetof(core::LidarPoint, ring) == 16 && offsetof(core::LidarPoint, time) == 20 &&
+              offsetof(core::LidarPoint, label) == 24 && offsetof(core::LidarPoint, plane_id) == 28);
 static_assert(sizeof(FaceRecord) == 4);
 
 #if !defined(GRANARY_AVX512_PATH)

@@ -12,7 +12,7 @@
 
 #include "granary/sim/embree_scene.hpp"
 #include "granary/sim/lidar_physics.hpp"
-#include "granary/sim/lidar_point.hpp"
+#include "granary/core/lidar_point.hpp"
 #include "packet_kernel.hpp"
 
 namespace granary::sim::detail {

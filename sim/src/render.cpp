@@ -1,6 +1,5 @@
 #include "granary/sim/render.hpp"
 
-#include <png.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -44,7 +43,7 @@ std::string to_string(View view) {
   return "?";
 }
 
-Image render_scene(const scenes::Scene& scene, const RenderSettings& settings) {
+core::RgbImage render_scene(const scenes::Scene& scene, const RenderSettings& settings) {
   if (settings.width_px < 16 || settings.height_px < 16 || settings.width_px > 8192 || settings.height_px > 8192) {
     throw std::invalid_argument("render: expected an image size in [16, 8192] pixels");
   }
@@ -82,10 +81,7 @@ Image render_scene(const scenes::Scene& scene, const RenderSettings& settings) {
   const Eigen::Vector3d light = Eigen::Vector3d(-0.35, -0.55, -1.0).normalized();
   const bool cut_roof = settings.view != View::kSide;
 
-  Image image;
-  image.width_px = W;
-  image.height_px = H;
-  image.rgb.assign(static_cast<std::size_t>(W) * H * 3, 0);
+  core::RgbImage image(W, H, 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y != rows.end(); ++y) {
       for (int x = 0; x < W; ++x) {
@@ -115,31 +111,6 @@ Image render_scene(const scenes::Scene& scene, const RenderSettings& settings) {
     }
   });
   return image;
-}
-
-void write_png(const Image& image, const std::string& path) {
-  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!file) throw std::runtime_error(path + ": cannot open the image file for writing");
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!png || !info) {
-    png_destroy_write_struct(&png, nullptr);
-    throw std::runtime_error(path + ": libpng could not start");
-  }
-  if (setjmp(png_jmpbuf(png))) {  // libpng reports its errors by longjmp
-    png_destroy_write_struct(&png, &info);
-    throw std::runtime_error(path + ": libpng failed to write the image");
-  }
-  png_init_io(png, file.get());
-  png_set_IHDR(png, info, image.width_px, image.height_px, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 9);
-  png_write_info(png, info);
-  for (int y = 0; y < image.height_px; ++y) {
-    png_write_row(png, image.rgb.data() + static_cast<std::size_t>(y) * image.width_px * 3);
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
 }
 
 }  // namespace granary::sim

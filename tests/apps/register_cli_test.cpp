@@ -6,9 +6,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
+#include "granary/core/cloud_file.hpp"
 #include "granary/eval/cloud_registration.hpp"
 #include "granary/eval/extrinsics.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 
 namespace {
 
@@ -20,7 +21,7 @@ Eigen::Isometry3d relative(const Extrinsics& x, const std::string& target, const
   return x.find(target)->T_base_sensor.inverse() * x.find(source)->T_base_sensor;
 }
 
-double rotation_deg(const Eigen::Isometry3d& E) { return granary::sim::rad_to_deg(granary::sim::rotation_angle(E.linear())); }
+double rotation_deg(const Eigen::Isometry3d& E) { return granary::core::rad_to_deg(granary::core::rotation_angle(E.linear())); }
 
 class RegisterCliTest : public CliTest {
  protected:
@@ -67,7 +68,7 @@ TEST_F(RegisterCliTest, RecoversTheRigFromPcdFilesAndCoarseExtrinsics) {
   EXPECT_TRUE(fs::exists(dir / "reg" / "report.md"));
   pcl::PointCloud<pcl::PointXYZRGB> merged;
   ASSERT_EQ(pcl::io::loadPLYFile((dir / "reg" / "merged.ply").string(), merged), 0);
-  const auto top = granary::eval::load_cloud((dir / "sim" / "clouds" / "top.pcd").string());
+  const auto top = granary::core::load_cloud((dir / "sim" / "clouds" / "top.pcd").string());
   EXPECT_GT(merged.size(), top->size());
 }
 
@@ -119,7 +120,7 @@ TEST_F(RegisterCliTest, TwoRoughlyAlignedCloudsNeedNoInitialExtrinsics) {
   // The front scan brought into the top LiDAR's frame by the coarse extrinsics, saved as PLY:
   // the two clouds are roughly aligned, as a user's pre-aligned pair would be.
   const Extrinsics init = read_extrinsics_yaml((dir / "sim" / "extrinsics_init.yaml").string());
-  const auto front = granary::eval::load_cloud((dir / "sim" / "clouds" / "front.pcd").string());
+  const auto front = granary::core::load_cloud((dir / "sim" / "clouds" / "front.pcd").string());
   const auto front_in_top = granary::registration::transformed(*front, relative(init, "top", "front"));
   ASSERT_EQ(pcl::io::savePLYFileBinary((dir / "front_in_top.ply").string(), *front_in_top), 0);
   const Outcome r = granary("register --cloud top=" + (dir / "sim" / "clouds" / "top.pcd").string() +

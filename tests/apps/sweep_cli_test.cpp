@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "cli_fixture.hpp"
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/results_store.hpp"
 #include "granary/eval/sweep_summary.hpp"
 

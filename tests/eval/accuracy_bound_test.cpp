@@ -94,7 +94,7 @@ TEST(AccuracyBoundTest, BoundPredictsMonteCarloStdOfPointToPlaneAlignment) {
   EXPECT_TRUE(bound.weak_directions.empty());
 
   const int trials = 300;
-  const std::uint64_t seed = sim::derive_seed(42, sim::stream_id("accuracy-bound-monte-carlo"));
+  const std::uint64_t seed = core::derive_seed(42, core::stream_id("accuracy-bound-monte-carlo"));
   std::vector<Vector6d> solutions;
   for (int trial = 0; trial < trials; ++trial) {
     // Noisy returns along each ray, then a start 1 deg / 5 cm off: the solver must find x such
@@ -102,7 +102,7 @@ TEST(AccuracyBoundTest, BoundPredictsMonteCarloStdOfPointToPlaneAlignment) {
     std::vector<Eigen::Vector3d> noisy;
     std::uint64_t draw = static_cast<std::uint64_t>(trial) * 100000;
     for (const auto& p : points) {
-      noisy.push_back(p.sample.point_m + sigma * sim::standard_normal(seed, draw++) * p.sample.ray_direction);
+      noisy.push_back(p.sample.point_m + sigma * core::standard_normal(seed, draw++) * p.sample.ray_direction);
     }
     Eigen::Matrix3d R = exp_so3(Eigen::Vector3d(0.01, -0.012, 0.015));
     Eigen::Vector3d t(0.05, -0.03, 0.04);

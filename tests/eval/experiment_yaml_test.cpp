@@ -2,9 +2,9 @@
 
 #include <fstream>
 
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/experiment.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 
 namespace granary::eval {
 namespace {
@@ -12,7 +12,7 @@ namespace {
 std::string error_of(const std::string& yaml) {
   try {
     parse_experiment(yaml, "test.yaml");
-  } catch (const ConfigError& e) {
+  } catch (const core::ConfigError& e) {
     return e.what();
   }
   return "";
@@ -132,11 +132,11 @@ TEST(ExperimentYamlTest, FieldsOverrideTheDefaults) {
       "pipeline: {reference: b, methods: [gicp], crop_boxes: {}}\n",
       "test.yaml");
   EXPECT_TRUE(c.T_world_base.translation().isApprox(Eigen::Vector3d(1, 2, 0)));
-  EXPECT_NEAR(sim::rpy_of(c.T_world_base.linear()).z(), sim::kPi / 2, 1e-12);
-  EXPECT_NEAR(c.initial_error.rotation_sigma_rad, sim::deg_to_rad(0.5), 1e-15);
+  EXPECT_NEAR(core::rpy_of(c.T_world_base.linear()).z(), core::kPi / 2, 1e-12);
+  EXPECT_NEAR(c.initial_error.rotation_sigma_rad, core::deg_to_rad(0.5), 1e-15);
   EXPECT_EQ(c.rig.sensors[0].model.physics.range_noise_sigma_m, 0.0);
   EXPECT_EQ(c.rig.sensors[1].model.name, "rs16");
-  EXPECT_NEAR(c.rig.sensors[1].window.max_rad, sim::kPi / 2, 1e-12);
+  EXPECT_NEAR(c.rig.sensors[1].window.max_rad, core::kPi / 2, 1e-12);
   EXPECT_EQ(c.pipeline.reference, "b");
   EXPECT_TRUE(c.pipeline.crop_boxes_base.empty());
   EXPECT_EQ(c.pipeline.crop, registration::CropMode::kAuto);  // no boxes: the automatic region
@@ -150,7 +150,7 @@ TEST(ExperimentYamlTest, TheRobotStandsWhereTheSceneSaysUnlessTheFileSays) {
   const ExperimentConfig moved = parse_experiment("scene: {preset: silo, robot_xyz_m: [-3, 1, 0]}\n", "c.yaml");
   EXPECT_TRUE(moved.T_world_base.translation().isApprox(Eigen::Vector3d(-3, 1, 0)));
   EXPECT_TRUE(parse_experiment("seed: 2\n", "d.yaml").T_world_base.translation().isApprox(Eigen::Vector3d(6, -2, 0)));
-  EXPECT_THROW(parse_experiment("scene: {preset: silo, robot_xyz_m: [1, 2]}\n", "e.yaml"), ConfigError);
+  EXPECT_THROW(parse_experiment("scene: {preset: silo, robot_xyz_m: [1, 2]}\n", "e.yaml"), core::ConfigError);
 }
 
 TEST(ExperimentYamlTest, CropModesAreChecked) {
@@ -169,7 +169,7 @@ TEST(ExperimentYamlTest, MissingFileNamesTheFile) {
   try {
     load_experiment("/nonexistent/granary.yaml");
     FAIL();
-  } catch (const ConfigError& e) {
+  } catch (const core::ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/granary.yaml: cannot open the experiment file");
   }
 }

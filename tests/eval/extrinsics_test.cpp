@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "granary/eval/config_error.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/config_error.hpp"
+#include "granary/core/pose.hpp"
 #include "../temp_path.hpp"
 
 namespace granary::eval {
@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 std::string error_of(const std::string& yaml) {
   try {
     parse_extrinsics_yaml(yaml, "x.yaml");
-  } catch (const ConfigError& e) {
+  } catch (const core::ConfigError& e) {
     return e.what();
   }
   return "";
@@ -26,9 +26,9 @@ std::string error_of(const std::string& yaml) {
 TEST(ExtrinsicsTest, YamlRoundTripsExactly) {
   Extrinsics x;
   x.base_frame = "base_footprint";
-  x.sensors = {{"top", sim::make_pose({0.0, 0.0, 1.9}, {0.0, 0.0, 0.0})},
-               {"front", sim::make_pose({0.7, -0.01, 1.0}, {0.01, sim::deg_to_rad(5.0), -0.02})},
-               {"rear", sim::make_pose({-0.7, 0.0, 1.2}, {0.0, 0.0, sim::kPi})}};  // yaw 180: the rpy singular case
+  x.sensors = {{"top", core::make_pose({0.0, 0.0, 1.9}, {0.0, 0.0, 0.0})},
+               {"front", core::make_pose({0.7, -0.01, 1.0}, {0.01, core::deg_to_rad(5.0), -0.02})},
+               {"rear", core::make_pose({-0.7, 0.0, 1.2}, {0.0, 0.0, core::kPi})}};  // yaw 180: the rpy singular case
   const fs::path path = granary::testing::unique_temp_path("granary_extrinsics", ".yaml");
   write_extrinsics_yaml(path.string(), x, "test");
   const Extrinsics back = read_extrinsics_yaml(path.string());
@@ -38,7 +38,7 @@ TEST(ExtrinsicsTest, YamlRoundTripsExactly) {
     const NamedExtrinsic* b = back.find(e.sensor);
     ASSERT_NE(b, nullptr) << e.sensor;
     EXPECT_LT((b->T_base_sensor.translation() - e.T_base_sensor.translation()).norm(), 1e-12);
-    EXPECT_LT(sim::rotation_angle(b->T_base_sensor.linear().transpose() * e.T_base_sensor.linear()), 1e-9);
+    EXPECT_LT(core::rotation_angle(b->T_base_sensor.linear().transpose() * e.T_base_sensor.linear()), 1e-9);
   }
   fs::remove(path);
 }
@@ -61,12 +61,12 @@ TEST(ExtrinsicsTest, BadFieldsNameTheFileAndField) {
   EXPECT_NE(error_of("sensors:\n  a: {xyz_m: [0, 0, 0], rpy_deg: [0, 0, 0], scale: 2}\n").find("sensors.a.scale"),
             std::string::npos);
   EXPECT_NE(error_of("base_frame: base_link\n").find("sensors"), std::string::npos);
-  EXPECT_THROW(read_extrinsics_yaml("/nonexistent/x.yaml"), ConfigError);
+  EXPECT_THROW(read_extrinsics_yaml("/nonexistent/x.yaml"), core::ConfigError);
 }
 
 TEST(ExtrinsicsTest, UrdfAndTfCarryTheSamePose) {
   Extrinsics x;
-  x.sensors = {{"front", sim::make_pose({0.7, 0.0, 1.0}, {0.0, sim::deg_to_rad(5.0), 0.0})}};
+  x.sensors = {{"front", core::make_pose({0.7, 0.0, 1.0}, {0.0, core::deg_to_rad(5.0), 0.0})}};
   const std::string urdf = urdf_joints(x);
   EXPECT_NE(urdf.find("<joint name=\"front_joint\" type=\"fixed\">"), std::string::npos) << urdf;
   EXPECT_NE(urdf.find("<parent link=\"base_link\"/>"), std::string::npos);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "granary/sim/random.hpp"
+#include "granary/core/units.hpp"
 
 namespace granary::eval {
 namespace {
@@ -12,13 +13,12 @@ namespace {
 using registration::Cloud;
 using registration::Point;
 
-constexpr double kPi = 3.14159265358979323846;
 
 Cloud gaussian_blob(double sigma, int n, std::uint64_t seed) {
   Cloud c;
   for (int i = 0; i < n; ++i) {
-    c.push_back(Point(sigma * sim::standard_normal(seed, 3 * i), sigma * sim::standard_normal(seed, 3 * i + 1),
-                      sigma * sim::standard_normal(seed, 3 * i + 2)));
+    c.push_back(Point(sigma * core::standard_normal(seed, 3 * i), sigma * core::standard_normal(seed, 3 * i + 1),
+                      sigma * core::standard_normal(seed, 3 * i + 2)));
   }
   return c;
 }
@@ -31,9 +31,9 @@ TEST(MapQualityTest, MmeOfAnIsotropicGaussianBlobMatchesTheClosedForm) {
   settings.voxel_leaf_m = 0.0;
   settings.max_query_points = 100;
   for (double sigma : {0.1, 0.2}) {
-    const MapQuality q = map_quality(gaussian_blob(sigma, 10000, sim::stream_id("blob")), settings);
+    const MapQuality q = map_quality(gaussian_blob(sigma, 10000, core::stream_id("blob")), settings);
     EXPECT_EQ(q.scored_points, 100u);
-    EXPECT_NEAR(q.mean_map_entropy, 1.5 * std::log(2 * kPi * std::exp(1.0) * sigma * sigma), 0.04) << sigma;
+    EXPECT_NEAR(q.mean_map_entropy, 1.5 * std::log(2 * core::kPi * std::exp(1.0) * sigma * sigma), 0.04) << sigma;
     EXPECT_NEAR(q.mean_plane_variance_m2 / (sigma * sigma), 1.0, 0.1) << sigma;
   }
 }
@@ -41,11 +41,11 @@ TEST(MapQualityTest, MmeOfAnIsotropicGaussianBlobMatchesTheClosedForm) {
 TEST(MapQualityTest, MpvOfANoisyPlaneIsItsNoiseVariance) {
   const double noise = 0.01;
   Cloud plane;
-  const std::uint64_t seed = sim::stream_id("plane");
+  const std::uint64_t seed = core::stream_id("plane");
   int draw = 0;
   for (int i = 0; i < 150; ++i) {
     for (int j = 0; j < 150; ++j)
-      plane.push_back(Point(0.02 * i, 0.02 * j, noise * sim::standard_normal(seed, draw++)));
+      plane.push_back(Point(0.02 * i, 0.02 * j, noise * core::standard_normal(seed, draw++)));
   }
   MapQualitySettings settings;
   settings.voxel_leaf_m = 0.0;
@@ -58,10 +58,10 @@ TEST(MapQualityTest, MpvOfANoisyPlaneIsItsNoiseVariance) {
 TEST(MapQualityTest, ASecondMisalignedCopyRaisesBothMetrics) {
   // The same noisy floor twice: aligned, then the copy 10 cm higher (a misregistered sensor).
   Cloud a;
-  const std::uint64_t seed = sim::stream_id("floor");
+  const std::uint64_t seed = core::stream_id("floor");
   int draw = 0;
   for (int i = 0; i < 100; ++i) {
-    for (int j = 0; j < 100; ++j) a.push_back(Point(0.05 * i, 0.05 * j, 0.005 * sim::standard_normal(seed, draw++)));
+    for (int j = 0; j < 100; ++j) a.push_back(Point(0.05 * i, 0.05 * j, 0.005 * core::standard_normal(seed, draw++)));
   }
   Cloud aligned = a;
   Cloud misaligned = a;

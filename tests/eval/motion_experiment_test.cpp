@@ -4,6 +4,7 @@
 
 #include "granary/eval/experiment.hpp"
 #include "granary/eval/experiment_runner.hpp"
+#include "granary/core/units.hpp"
 
 namespace granary::eval {
 namespace {
@@ -26,7 +27,7 @@ const ResultRow& row_of(const ExperimentOutcome& o, const std::string& sensor) {
 TEST(MotionExperimentTest, DeskewRestoresTheCalibrationOfAMovingRobot) {
   const ExperimentOutcome raw = run_moving(false);
   const ExperimentOutcome fixed = run_moving(true);
-  EXPECT_NEAR(raw.config.motion.yaw_rate_radps, 20.0 * 3.14159265358979 / 180.0, 1e-9);
+  EXPECT_NEAR(raw.config.motion.yaw_rate_radps, 20.0 * core::kPi / 180.0, 1e-9);
   // 1 m/s and 20 deg/s over a 0.1-0.5 s sweep: the dense front scan is smeared by decimetres.
   const ResultRow& front_raw = row_of(raw, "front");
   EXPECT_TRUE(front_raw.error.rotation_deg() > 0.5 || front_raw.error.translation_m > 0.05)

@@ -9,6 +9,7 @@
 #include "granary/eval/experiment_runner.hpp"
 #include "granary/scenes/scene_spec.hpp"
 #include "granary/sim/embree_scene.hpp"
+#include "granary/core/units.hpp"
 
 namespace granary::eval {
 namespace {
@@ -115,7 +116,7 @@ TEST(OverlapTest, TheRearCannotBeRegisteredDirectlyAgainstTheDenseLidar) {
 
 // A point of one scan is truly shared with another sensor when that sensor has a beam within
 // `beam_tolerance` of its direction, it lies within that sensor's range, and nothing occludes it.
-std::vector<bool> truly_seen(const sim::Scan& scan_a, const Eigen::Isometry3d& T_world_a, const sim::SensorMount& b,
+std::vector<bool> truly_seen(const core::Scan& scan_a, const Eigen::Isometry3d& T_world_a, const sim::SensorMount& b,
                              const Eigen::Isometry3d& T_world_b, const sim::RayCaster& caster) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr beams(new pcl::PointCloud<pcl::PointXYZ>);
   for (const auto& beam : sim::scan_beams(b.model, b.window)) {
@@ -123,7 +124,7 @@ std::vector<bool> truly_seen(const sim::Scan& scan_a, const Eigen::Isometry3d& T
   }
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
   tree.setInputCloud(beams);
-  const double beam_tolerance = 1.1 * 3.14159265358979 / 180.0;  // half the VLP-16 ring spacing, and a bit
+  const double beam_tolerance = 1.1 * core::kPi / 180.0;  // half the VLP-16 ring spacing, and a bit
   std::vector<bool> seen(scan_a.size(), false);
   std::vector<int> index(1);
   std::vector<float> d2(1);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "granary/sim/random.hpp"
+#include "granary/core/units.hpp"
 
 namespace granary::eval {
 namespace {
@@ -13,7 +14,6 @@ namespace {
 using registration::Cloud;
 using registration::Point;
 
-constexpr double kPi = 3.14159265358979323846;
 
 // A noisy square patch of a plane: centre c, in-plane axes u and v, normal n, half-size h.
 void add_patch(Cloud& cloud, const Eigen::Vector3d& c, const Eigen::Vector3d& u, const Eigen::Vector3d& v, double h,
@@ -25,7 +25,7 @@ void add_patch(Cloud& cloud, const Eigen::Vector3d& c, const Eigen::Vector3d& u,
     for (int j = 0; j <= cells; ++j) {
       const double a = -h + i * step;
       const double b = -h + j * step;
-      const Eigen::Vector3d p = c + a * u + b * v + noise * sim::standard_normal(seed, draw++) * n;
+      const Eigen::Vector3d p = c + a * u + b * v + noise * core::standard_normal(seed, draw++) * n;
       cloud.push_back(Point(p.x(), p.y(), p.z()));
     }
   }
@@ -62,7 +62,7 @@ TEST(PlanarConsistencyTest, ParallelPlanesAtAKnownOffsetGiveThatDistance) {
 }
 
 TEST(PlanarConsistencyTest, APlaneRotatedByAKnownAngleGivesThatNormalError) {
-  const double angle = 2.0 * kPi / 180.0;
+  const double angle = 2.0 * core::kPi / 180.0;
   Cloud target;
   Cloud source;
   add_patch(target, {0, 0, 0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 3.0, 0.1, 0.0, 1);
@@ -90,14 +90,14 @@ TEST(PlanarConsistencyTest, RansacSeparatesAWallFromTheFloorAndNamesThemByLabel)
   for (const auto& p : planes) {
     const double expected = p.label == "grain" ? 0.02 : 0.03;
     EXPECT_NEAR(p.source_to_target_distance_m, expected, 0.006) << p.label;
-    EXPECT_LT(p.normal_angle_rad, 1.0 * kPi / 180.0) << p.label;
+    EXPECT_LT(p.normal_angle_rad, 1.0 * core::kPi / 180.0) << p.label;
   }
   EXPECT_NE(planes[0].label, planes[1].label);
 }
 
 TEST(PlanarConsistencyTest, TruthPlanesScoreEachFitAgainstTheTruth) {
   // Target exact on the wall x = 5; source 5 cm in front of it and tilted 1 degree.
-  const double angle = 1.0 * kPi / 180.0;
+  const double angle = 1.0 * core::kPi / 180.0;
   Cloud target;
   Cloud source;
   add_patch(target, {5.0, 0, 1.5}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 1.5, 0.05, 0.0, 1);

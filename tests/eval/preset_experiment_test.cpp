@@ -9,7 +9,7 @@
 #include "granary/eval/experiment_runner.hpp"
 #include "granary/eval/report.hpp"
 #include "granary/eval/scene_yaml.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 
 namespace granary::eval {
 namespace {

@@ -12,9 +12,9 @@
 #include <set>
 #include <sstream>
 
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/experiment.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 
 namespace granary::eval {
 namespace {

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "../scenes/scene_checks.hpp"
-#include "granary/eval/config_error.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/eval/experiment.hpp"
 #include "granary/sim/render.hpp"
 #include "../temp_path.hpp"
@@ -17,7 +17,7 @@ namespace {
 std::string error_of(const std::string& yaml) {
   try {
     parse_experiment(yaml, "test.yaml");
-  } catch (const ConfigError& e) {
+  } catch (const core::ConfigError& e) {
     return e.what();
   }
   return "";
@@ -140,7 +140,7 @@ TEST(SceneYamlTest, ArgumentsArePresetsSceneFilesOrMeshes) {
   try {
     scene_spec_from_argument("barn");
     FAIL();
-  } catch (const ConfigError& e) {
+  } catch (const core::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("barn: expected a preset name (one of corridor"), std::string::npos) << e.what();
   }
 }

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 #include "synthetic_room.hpp"
 
 namespace granary::registration {
@@ -17,7 +17,7 @@ struct Case {
 class MethodTest : public ::testing::TestWithParam<Case> {};
 
 double rotation_error_deg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return sim::rad_to_deg(sim::rotation_angle((a.inverse() * b).linear()));
+  return core::rad_to_deg(core::rotation_angle((a.inverse() * b).linear()));
 }
 double translation_error_m(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return (a.inverse() * b).translation().norm();
@@ -28,7 +28,7 @@ double translation_error_m(const Eigen::Isometry3d& a, const Eigen::Isometry3d& 
 TEST_P(MethodTest, RecoversASmallKnownPerturbation) {
   const Case c = GetParam();
   const Eigen::Isometry3d T_target_source =
-      sim::make_pose({0.12, -0.08, 0.05}, {sim::deg_to_rad(1.5), sim::deg_to_rad(-1.0), sim::deg_to_rad(2.0)});
+      core::make_pose({0.12, -0.08, 0.05}, {core::deg_to_rad(1.5), core::deg_to_rad(-1.0), core::deg_to_rad(2.0)});
   const Cloud::Ptr target = testing::synthetic_room(1, 20000);
   const Cloud::Ptr source = transformed(*testing::synthetic_room(2, 20000), T_target_source.inverse());
   RegistrationSettings settings;
@@ -52,7 +52,7 @@ TEST_P(MethodTest, WorksFarFromTheOrigin) {
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
   far.translation() = Eigen::Vector3d(3000.0, -2000.0, 50.0);
   // A small motion about the room's own centre, seen in coordinates 3.6 km away.
-  const Eigen::Isometry3d T_target_source = far * sim::make_pose({0.1, 0.05, -0.03}, {0.01, -0.015, 0.02}) * far.inverse();
+  const Eigen::Isometry3d T_target_source = far * core::make_pose({0.1, 0.05, -0.03}, {0.01, -0.015, 0.02}) * far.inverse();
   const Cloud::Ptr target = transformed(*testing::synthetic_room(3, 15000), far);
   const Cloud::Ptr source = transformed(*transformed(*testing::synthetic_room(4, 15000), far), T_target_source.inverse());
   const RegistrationResult r = register_pair(c.method, *source, *target, Eigen::Isometry3d::Identity(), {});

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 #include "synthetic_room.hpp"
 
 namespace granary::registration {
@@ -30,8 +30,8 @@ TEST(PreprocessTest, VoxelGridLeavesOnePointPerOccupiedVoxel) {
 class StarTest : public ::testing::Test {
  protected:
   // Two sensors see the same room; the source's cloud is in its own frame.
-  Eigen::Isometry3d T_base_ref_gt = sim::make_pose({0.0, 0.0, 1.5}, {0.0, 0.0, 0.0});
-  Eigen::Isometry3d T_base_src_gt = sim::make_pose({0.5, 0.2, 1.0}, {0.0, 0.1, 0.4});
+  Eigen::Isometry3d T_base_ref_gt = core::make_pose({0.0, 0.0, 1.5}, {0.0, 0.0, 0.0});
+  Eigen::Isometry3d T_base_src_gt = core::make_pose({0.5, 0.2, 1.0}, {0.0, 0.1, 0.4});
   Cloud::Ptr room_base = testing::synthetic_room(11, 20000);
   Cloud::Ptr room_base_2 = testing::synthetic_room(12, 20000);
 
@@ -42,8 +42,8 @@ class StarTest : public ::testing::Test {
 };
 
 TEST_F(StarTest, ComposesTheCorrectionIntoSensorFrameExtrinsics) {
-  const Eigen::Isometry3d ref_init = T_base_ref_gt * sim::make_pose({0.02, -0.03, 0.01}, {0.01, 0.0, -0.02});
-  const Eigen::Isometry3d src_init = T_base_src_gt * sim::make_pose({0.05, 0.04, -0.02}, {-0.02, 0.015, 0.03});
+  const Eigen::Isometry3d ref_init = T_base_ref_gt * core::make_pose({0.02, -0.03, 0.01}, {0.01, 0.0, -0.02});
+  const Eigen::Isometry3d src_init = T_base_src_gt * core::make_pose({0.05, 0.04, -0.02}, {-0.02, 0.015, 0.03});
   PipelineSettings settings;
   settings.reference = "ref";
   settings.methods = {Method::kGicp};
@@ -56,7 +56,7 @@ TEST_F(StarTest, ComposesTheCorrectionIntoSensorFrameExtrinsics) {
   // The relative extrinsic is observable; the reference keeps its initial pose in the base.
   const Eigen::Isometry3d T_ref_src_gt = T_base_ref_gt.inverse() * T_base_src_gt;
   const Eigen::Isometry3d E = T_ref_src_gt.inverse() * r.T_target_source;
-  EXPECT_LT(sim::rad_to_deg(sim::rotation_angle(E.linear())), 0.1);
+  EXPECT_LT(core::rad_to_deg(core::rotation_angle(E.linear())), 0.1);
   EXPECT_LT(E.translation().norm(), 0.01);
   EXPECT_TRUE(r.T_base_source.isApprox(ref_init * r.T_target_source, 1e-9));
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "granary/registration/pipeline.hpp"
+#include "granary/core/units.hpp"
 
 namespace granary::registration {
 namespace {
@@ -58,21 +59,21 @@ TEST(FootprintTest, SeesInsideItsFieldOfViewAndRangeOnly) {
   Cloud scan;
   for (int az = -30; az <= 30; ++az) {
     for (int el = -10; el <= 10; el += 2) {
-      const double a = (az + 0.5) * M_PI / 180, e = el * M_PI / 180;  // bin centres
+      const double a = (az + 0.5) * core::kPi / 180, e = el * core::kPi / 180;  // bin centres
       scan.push_back(Point(10 * std::cos(e) * std::cos(a), 10 * std::cos(e) * std::sin(a), 10 * std::sin(e)));
     }
   }
   FootprintSettings settings;
-  settings.angular_margin_rad = 2.0 * M_PI / 180;
+  settings.angular_margin_rad = 2.0 * core::kPi / 180;
   const SensorFootprint fp = SensorFootprint::from_cloud(scan, settings);
   EXPECT_TRUE(fp.sees({5, 0, 0}));
-  EXPECT_TRUE(fp.sees({5, 5 * std::tan(31 * M_PI / 180), 0}));   // within the margin
-  EXPECT_FALSE(fp.sees({5, 5 * std::tan(35 * M_PI / 180), 0}));  // outside it
-  EXPECT_FALSE(fp.sees({5, 0, 5 * std::tan(15 * M_PI / 180)}));
+  EXPECT_TRUE(fp.sees({5, 5 * std::tan(31 * core::kPi / 180), 0}));   // within the margin
+  EXPECT_FALSE(fp.sees({5, 5 * std::tan(35 * core::kPi / 180), 0}));  // outside it
+  EXPECT_FALSE(fp.sees({5, 0, 5 * std::tan(15 * core::kPi / 180)}));
   EXPECT_FALSE(fp.sees({-5, 0, 0}));                              // behind
   EXPECT_FALSE(fp.sees({11, 0, 0}));                              // beyond its farthest return + 0.5 m
   // 61 bins of 1 deg x (sin 10 - sin -10): the wedge's solid angle.
-  EXPECT_NEAR(fp.solid_angle_sr(), 61 * (M_PI / 180) * 2 * std::sin(10 * M_PI / 180), 1e-3);
+  EXPECT_NEAR(fp.solid_angle_sr(), 61 * (core::kPi / 180) * 2 * std::sin(10 * core::kPi / 180), 1e-3);
   EXPECT_NEAR(fp.density_per_sr(), scan.size() / fp.solid_angle_sr(), 1e-6);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "scene_checks.hpp"
+#include "granary/core/units.hpp"
 
 namespace granary::scenes {
 namespace {
@@ -34,10 +35,10 @@ TEST(GrainSurfaceTest, PileVolumeIsTheConeFormula) {
   for (double angle_deg : {25.0, 27.0, 30.0}) {
     GrainSurfaceParams p;
     p.cell_m = 0.25;
-    p.piles.push_back({{1.3, -0.7}, 4.0, angle_deg * M_PI / 180.0});
-    const double r = 4.0 / std::tan(angle_deg * M_PI / 180.0);
+    p.piles.push_back({{1.3, -0.7}, 4.0, angle_deg * core::kPi / 180.0});
+    const double r = 4.0 / std::tan(angle_deg * core::kPi / 180.0);
     EXPECT_NEAR(p.piles[0].base_radius_m(), r, 1e-12);
-    const double cone = M_PI * r * r * 4.0 / 3.0;
+    const double cone = core::kPi * r * r * 4.0 / 3.0;
     EXPECT_NEAR(volume_above_level(surface(p)), cone, 0.02 * cone) << angle_deg << " deg";
   }
 }
@@ -45,10 +46,10 @@ TEST(GrainSurfaceTest, PileVolumeIsTheConeFormula) {
 TEST(GrainSurfaceTest, RidgeVolumeIsPrismPlusCone) {
   GrainSurfaceParams p;
   p.cell_m = 0.25;
-  const double angle = 27.0 * M_PI / 180.0;
+  const double angle = 27.0 * core::kPi / 180.0;
   p.ridges.push_back({{-6.0, 0.0}, {6.0, 0.0}, 2.0, angle});
   const double r = 2.0 / std::tan(angle);
-  const double expected = 12.0 * r * 2.0 + M_PI * r * r * 2.0 / 3.0;  // triangular prism + two half cones
+  const double expected = 12.0 * r * 2.0 + core::kPi * r * r * 2.0 / 3.0;  // triangular prism + two half cones
   EXPECT_NEAR(volume_above_level(surface(p)), expected, 0.02 * expected);
 }
 
@@ -119,7 +120,7 @@ TEST(GrainSurfaceTest, TracksAreRutsOfTheirDepth) {
 
 TEST(GrainSurfaceTest, RejectsAnAngleOutsideRepose) {
   GrainSurfaceParams p;
-  p.piles.push_back({{0.0, 0.0}, 2.0, 60.0 * M_PI / 180.0});
+  p.piles.push_back({{0.0, 0.0}, 2.0, 60.0 * core::kPi / 180.0});
   EXPECT_THROW(validate_grain_surface(p, {-10, -10}, {10, 10}), std::invalid_argument);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "scene_checks.hpp"
+#include "granary/core/units.hpp"
 
 namespace granary::scenes {
 namespace {
@@ -29,7 +30,7 @@ TEST(SiloTest, GrainIsTheInscribedPolygonAndShellHasItsHeight) {
     }
   }
   const double n = p.segments;
-  EXPECT_NEAR(grain, 0.5 * n * p.radius_m * p.radius_m * std::sin(2 * M_PI / n), 1e-6);
+  EXPECT_NEAR(grain, 0.5 * n * p.radius_m * p.radius_m * std::sin(2 * core::kPi / n), 1e-6);
   EXPECT_DOUBLE_EQ(top, p.wall_height_m);
   EXPECT_DOUBLE_EQ(bottom, -p.depth_below_m);
 }
@@ -62,7 +63,7 @@ TEST(SiloTest, FillingConeHasTheConeVolume) {
     volume += 0.5 * std::abs(n.z()) * (v[0].z() + v[1].z() + v[2].z()) / 3.0;
   }
   const double r = 3.0 / std::tan(p.repose_angle_rad);
-  const double cone = M_PI * r * r * 3.0 / 3.0;
+  const double cone = core::kPi * r * r * 3.0 / 3.0;
   EXPECT_NEAR(volume, cone, 0.02 * cone);
   testing::expect_truth_is_consistent(scene);
 }

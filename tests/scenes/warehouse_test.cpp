@@ -6,6 +6,7 @@
 #include <set>
 
 #include "scene_checks.hpp"
+#include "granary/core/units.hpp"
 
 namespace granary::scenes {
 namespace {
@@ -210,7 +211,7 @@ TEST(WarehouseFeaturesTest, ArchedRoofFacetsFaceTheArcCentre) {
     const Eigen::Vector3d mid = (v[0] + v[1] + v[2]) / 3.0;
     const Eigen::Vector2d towards = (centre - Eigen::Vector2d(mid.y(), mid.z())).normalized();
     EXPECT_NEAR(plane.normal.x(), 0.0, 1e-12);
-    EXPECT_GT(plane.normal.y() * towards.x() + plane.normal.z() * towards.y(), std::cos(M_PI / p.roof_segments));
+    EXPECT_GT(plane.normal.y() * towards.x() + plane.normal.z() * towards.y(), std::cos(core::kPi / p.roof_segments));
   }
   EXPECT_EQ(seen.size(), 10u);
   EXPECT_NEAR(top, p.ridge_height_m, 1e-9);

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 #include "../temp_path.hpp"
 
 namespace granary::sim {
@@ -44,7 +44,7 @@ TEST(LidarCatalogueTest, OusterVerticalFieldsOfView) {
     const LidarModel m = *lidar_model_by_name(name);
     ASSERT_EQ(m.spinning.elevations_rad.size(), lasers);
     const auto [lo, hi] = std::minmax_element(m.spinning.elevations_rad.begin(), m.spinning.elevations_rad.end());
-    EXPECT_NEAR(rad_to_deg(*hi - *lo), fov_deg, 1e-9) << name;
+    EXPECT_NEAR(core::rad_to_deg(*hi - *lo), fov_deg, 1e-9) << name;
   }
 }
 
@@ -61,7 +61,7 @@ TEST(LidarCatalogueTest, OverridesChangeColumnsIntegrationAndPhysics) {
   try {
     apply_lidar_overrides(avia, YAML::Load("{columns: 512}"), "x.yaml", "sensors[1]");
     FAIL() << "columns on a Risley model";
-  } catch (const ConfigError& e) {
+  } catch (const core::ConfigError& e) {
     EXPECT_EQ(e.field, "sensors[1].columns");
   }
 }
@@ -71,12 +71,12 @@ TEST(LidarCatalogueTest, BadOverridesNameFileLineAndField) {
   try {
     apply_lidar_overrides(m, YAML::Load("range_noise_sigma_m: 0.01\nreturn_rule: loudest\n"), "exp.yaml", "sensors[0].physics");
     FAIL();
-  } catch (const ConfigError& e) {
+  } catch (const core::ConfigError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("exp.yaml:2: sensors[0].physics.return_rule: expected one of first", 0), 0u)
         << e.what();
   }
-  EXPECT_THROW(apply_lidar_overrides(m, YAML::Load("{dust_rate: 0.1}"), "exp.yaml", "p"), ConfigError);
-  EXPECT_THROW(apply_lidar_overrides(m, YAML::Load("{max_returns: 4}"), "exp.yaml", "p"), ConfigError);
+  EXPECT_THROW(apply_lidar_overrides(m, YAML::Load("{dust_rate: 0.1}"), "exp.yaml", "p"), core::ConfigError);
+  EXPECT_THROW(apply_lidar_overrides(m, YAML::Load("{max_returns: 4}"), "exp.yaml", "p"), core::ConfigError);
 }
 
 class LidarModelFileTest : public ::testing::Test {
@@ -119,12 +119,12 @@ TEST_F(LidarModelFileTest, BadModelFilesNameTheField) {
   try {
     load_lidar_model((dir / "bad.yaml").string());
     FAIL();
-  } catch (const ConfigError& e) {
+  } catch (const core::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.yaml:3: columns: expected an integer"), std::string::npos) << e.what();
   }
   write("bad.csv", "0,0,90\n0.1,zero,90\n");
-  EXPECT_THROW(load_lidar_model((dir / "bad.csv").string()), ConfigError);
-  EXPECT_THROW(resolve_lidar_model("nope", dir.string(), "exp.yaml", 3, "sensors[0].model"), ConfigError);
+  EXPECT_THROW(load_lidar_model((dir / "bad.csv").string()), core::ConfigError);
+  EXPECT_THROW(resolve_lidar_model("nope", dir.string(), "exp.yaml", 3, "sensors[0].model"), core::ConfigError);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include <set>
 
 #include "granary/sim/lidar_catalogue.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 
 namespace granary::sim {
 namespace {
@@ -18,23 +18,23 @@ TEST(LidarModelTest, Vlp16FiresSixteenLasersAtEighteenHundredAzimuths) {
   const auto beams = scan_beams((*lidar_model_by_name("vlp16")));
   ASSERT_EQ(beams.size(), 16u * 1800u);
   // The datasheet's firing order: -15, 1, -13, 3, ... deg; ring = elevation rank.
-  EXPECT_NEAR(rad_to_deg(elevation(beams[0].direction)), -15.0, 1e-5);
-  EXPECT_NEAR(rad_to_deg(elevation(beams[1].direction)), 1.0, 1e-5);
+  EXPECT_NEAR(core::rad_to_deg(elevation(beams[0].direction)), -15.0, 1e-5);
+  EXPECT_NEAR(core::rad_to_deg(elevation(beams[1].direction)), 1.0, 1e-5);
   EXPECT_EQ(beams[0].ring, 0);
   EXPECT_EQ(beams[1].ring, 8);
   EXPECT_EQ(beams[15].ring, 15);
   // 0.2 deg between columns, 0.1 s per revolution.
-  EXPECT_NEAR(rad_to_deg(std::atan2(beams[16].direction.y(), beams[16].direction.x())), 0.2, 1e-5);
+  EXPECT_NEAR(core::rad_to_deg(std::atan2(beams[16].direction.y(), beams[16].direction.x())), 0.2, 1e-5);
   EXPECT_NEAR(beams.back().time_s, 0.1 * 1799 / 1800, 1e-6);
 }
 
 TEST(LidarModelTest, AzimuthWindowKeepsItsShareOfColumns) {
-  AzimuthWindow window{deg_to_rad(-110.0), deg_to_rad(110.0)};
+  AzimuthWindow window{core::deg_to_rad(-110.0), core::deg_to_rad(110.0)};
   const auto beams = scan_beams((*lidar_model_by_name("vlp16")), window);
   // 0.2 deg columns in [-110, 110] inclusive: 1101.
   EXPECT_EQ(beams.size(), 16u * 1101u);
   for (const auto& b : beams) {
-    EXPECT_LE(std::abs(std::atan2(b.direction.y(), b.direction.x())), deg_to_rad(110.0) + 1e-6);
+    EXPECT_LE(std::abs(std::atan2(b.direction.y(), b.direction.x())), core::deg_to_rad(110.0) + 1e-6);
   }
 }
 
@@ -47,8 +47,8 @@ TEST(LidarModelTest, RisleyPatternStaysInsideTheCircularFov) {
     EXPECT_NEAR(b.direction.norm(), 1.0, 1e-12);  // float beams, renormalised
     widest = std::max(widest, std::acos(b.direction.x()));
   }
-  EXPECT_LE(rad_to_deg(widest), 70.4 / 2 + 1e-5);  // float beams
-  EXPECT_GT(rad_to_deg(widest), 70.4 / 2 - 0.5);  // and it does reach the edge
+  EXPECT_LE(core::rad_to_deg(widest), 70.4 / 2 + 1e-5);  // float beams
+  EXPECT_GT(core::rad_to_deg(widest), 70.4 / 2 - 0.5);  // and it does reach the edge
 }
 
 // Angular position of a forward beam in the angle plane around the boresight (radians).
@@ -64,7 +64,7 @@ double coverage(const std::vector<Beam>& beams, double half_u_deg, double half_v
   const int nu = static_cast<int>(2 * half_u_deg / 0.5), nv = static_cast<int>(2 * half_v_deg / 0.5);
   std::vector<char> hit(nu * nv, 0);
   for (const auto& b : beams) {
-    const Eigen::Vector2d a = angle_plane(b.direction) * (180.0 / kPi);
+    const Eigen::Vector2d a = angle_plane(b.direction) * (180.0 / core::kPi);
     const int i = static_cast<int>((a.x() + half_u_deg) / 0.5), j = static_cast<int>((a.y() + half_v_deg) / 0.5);
     if (i >= 0 && i < nu && j >= 0 && j < nv) hit[i * nv + j] = 1;
   }
@@ -98,7 +98,7 @@ TEST(LidarModelTest, AviaStaysInsideItsSeventyBySeventySevenDegreeField) {
   m.risley.integration_time_s = 1.0;
   const auto beams = scan_beams(m);
   Eigen::Vector2d widest = Eigen::Vector2d::Zero();
-  for (const auto& b : beams) widest = widest.cwiseMax(angle_plane(b.direction).cwiseAbs() * (180.0 / kPi));
+  for (const auto& b : beams) widest = widest.cwiseMax(angle_plane(b.direction).cwiseAbs() * (180.0 / core::kPi));
   EXPECT_LE(widest.x(), 70.4 / 2 + 1e-3);
   EXPECT_LE(widest.y(), 77.2 / 2 + 1e-3);
   EXPECT_GT(widest.x(), 70.4 / 2 - 0.5);
@@ -120,10 +120,10 @@ TEST(LidarModelTest, Mid360CoversTheFullCircleBetweenMinusSevenAndFiftyTwoDegree
   double lowest = 90, highest = -90;
   std::vector<int> sectors(36, 0);
   for (const auto& b : beams) {
-    const double e = rad_to_deg(std::asin(std::clamp(b.direction.z(), -1.0, 1.0)));
+    const double e = core::rad_to_deg(std::asin(std::clamp(b.direction.z(), -1.0, 1.0)));
     lowest = std::min(lowest, e);
     highest = std::max(highest, e);
-    const double az = rad_to_deg(std::atan2(b.direction.y(), b.direction.x())) + 180.0;
+    const double az = core::rad_to_deg(std::atan2(b.direction.y(), b.direction.x())) + 180.0;
     ++sectors[std::min(35, static_cast<int>(az / 10.0))];
   }
   EXPECT_GE(lowest, -7.0 - 1e-3);
@@ -135,11 +135,11 @@ TEST(LidarModelTest, Mid360CoversTheFullCircleBetweenMinusSevenAndFiftyTwoDegree
 
 TEST(LidarModelTest, PrismDeviationIsSnellsLawThroughTheWedge) {
   RisleyPrism p;
-  p.wedge_angle_rad = deg_to_rad(18.0);
+  p.wedge_angle_rad = core::deg_to_rad(18.0);
   p.refractive_index = 1.8;
   // n sin(a) = sin(a + delta) at the exit face, normal incidence at the entry face.
   EXPECT_NEAR(std::sin(p.wedge_angle_rad + p.deviation()), 1.8 * std::sin(p.wedge_angle_rad), 1e-12);
-  EXPECT_NEAR(rad_to_deg(p.deviation()), 15.80, 0.01);
+  EXPECT_NEAR(core::rad_to_deg(p.deviation()), 15.80, 0.01);
 }
 
 TEST(LidarModelTest, CatalogueNamesResolve) {

@@ -9,7 +9,7 @@
 
 #include "granary/sim/lidar_catalogue.hpp"
 #include "granary/sim/lidar_simulator.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 #include "test_scenes.hpp"
 
 namespace granary::sim {
@@ -37,7 +37,7 @@ LidarModel cone_model(double half_rad, int side) {
   return m;
 }
 
-Scan simulate(const scenes::Scene& scene, const ScanRequest& request) {
+core::Scan simulate(const scenes::Scene& scene, const ScanRequest& request) {
   const RayCaster caster(scene);
   return simulate_scan(caster, scene, request);
 }
@@ -48,16 +48,16 @@ TEST(LidarPhysicsTest, RangeNoiseOfOneHundredThousandWallReturnsHasTheConfigured
   ScanRequest request;
   request.model = *lidar_model_by_name("os1_128");
   request.model.spinning.columns = 1024;  // 131,072 beams, every one on a wall of the room
-  request.T_world_sensor = make_pose({1.0, -2.0, 0.5}, {0.0, 0.0, 0.4});
+  request.T_world_sensor = core::make_pose({1.0, -2.0, 0.5}, {0.0, 0.0, 0.4});
   request.noise_seed = 3;
   for (const double per_m : {0.0, 0.002}) {
     request.model.physics.range_noise_sigma_m = 0.02;
     request.model.physics.range_noise_per_m = per_m;
-    const Scan noisy = simulate_scan(caster, room, request);
+    const core::Scan noisy = simulate_scan(caster, room, request);
     ScanRequest exact_request = request;
     exact_request.model.physics.range_noise_sigma_m = 0.0;
     exact_request.model.physics.range_noise_per_m = 0.0;
-    const Scan exact = simulate_scan(caster, room, exact_request);
+    const core::Scan exact = simulate_scan(caster, room, exact_request);
     ASSERT_EQ(noisy.size(), exact.size());
     ASSERT_GT(noisy.size(), 100000u);
     double sum = 0, sum_sq = 0;
@@ -75,7 +75,7 @@ TEST(LidarPhysicsTest, RangeNoiseOfOneHundredThousandWallReturnsHasTheConfigured
 
 TEST(LidarPhysicsTest, DropoutRisesTowardsGrazingIncidenceAsTheLinkBudgetSays) {
   ScanRequest request;
-  request.model = cone_model(deg_to_rad(0.1), 50);  // 2,500 beams, all at about 60 m
+  request.model = cone_model(core::deg_to_rad(0.1), 50);  // 2,500 beams, all at about 60 m
   request.model.physics.max_range_m = 100.0;
   request.model.physics.max_range_reflectivity = 0.1;
   request.noise_seed = 5;
@@ -83,10 +83,10 @@ TEST(LidarPhysicsTest, DropoutRisesTowardsGrazingIncidenceAsTheLinkBudgetSays) {
   const double rho = request.model.physics.reflectivity[static_cast<int>(scenes::SemanticClass::kWall)];
   double previous = -1.0;
   for (const double incidence_deg : {0.0, 30.0, 60.0, 75.0, 80.0, 85.0}) {
-    const double th = deg_to_rad(incidence_deg);
+    const double th = core::deg_to_rad(incidence_deg);
     scenes::Scene scene;  // a wall through (d, 0, 0) whose normal is `incidence` off the beams
     add_quad(scene, {d, 0, 0}, {std::sin(th), std::cos(th), 0}, {0, 0, 1}, 400, 50);
-    const Scan scan = simulate(scene, request);
+    const core::Scan scan = simulate(scene, request);
     const double lost = 1.0 - static_cast<double>(scan.size()) / 2500.0;
     // P(loss) = 0.5^((r_max / r)^2), r_max^2 = max_range^2 rho cos(incidence) / reference.
     const double margin = 100.0 * 100.0 * rho * std::cos(th) / 0.1 / (d * d);
@@ -113,13 +113,13 @@ class DivergenceTest : public ::testing::Test {
   }();
   ScanRequest request = [] {
     ScanRequest r;
-    r.model = cone_model(deg_to_rad(2.0), 41);
+    r.model = cone_model(core::deg_to_rad(2.0), 41);
     r.model.physics.dropout = false;
-    r.model.physics.beam_divergence_rad = deg_to_rad(0.5);
+    r.model.physics.beam_divergence_rad = core::deg_to_rad(0.5);
     r.model.physics.divergence_subrays = 7;
     return r;
   }();
-  int mixed(const Scan& scan) const {
+  int mixed(const core::Scan& scan) const {
     int n = 0;
     for (const auto& p : scan) {
       const double r = p.getVector3fMap().norm();
@@ -132,7 +132,7 @@ class DivergenceTest : public ::testing::Test {
 
 TEST_F(DivergenceTest, MeanRuleGivesMixedEdgePointsStrongestDoesNot) {
   request.model.physics.return_rule = ReturnRule::kMean;
-  const Scan mean = simulate(scene, request);
+  const core::Scan mean = simulate(scene, request);
   EXPECT_EQ(mean.size(), 41u * 41u);
   EXPECT_GT(mixed(mean), 0);
   request.model.physics.return_rule = ReturnRule::kStrongest;
@@ -146,9 +146,9 @@ TEST_F(DivergenceTest, MeanRuleGivesMixedEdgePointsStrongestDoesNot) {
 
 TEST_F(DivergenceTest, DualReturnKeepsBothEchoesOfAnEdge) {
   request.model.physics.return_rule = ReturnRule::kFirst;
-  const Scan single = simulate(scene, request);
+  const core::Scan single = simulate(scene, request);
   request.model.physics.max_returns = 2;
-  const Scan dual = simulate(scene, request);
+  const core::Scan dual = simulate(scene, request);
   EXPECT_EQ(single.size(), 41u * 41u);
   EXPECT_GT(dual.size(), single.size());  // the beams straddling the edge return twice
   EXPECT_EQ(mixed(dual), 0);
@@ -162,7 +162,7 @@ TEST(LidarPhysicsTest, DustReturnsFollowTheRatePerMetre) {
   request.model.physics.range_noise_sigma_m = 0.0;
   request.model.physics.dropout = false;
   request.noise_seed = 9;
-  const Scan clean = simulate_scan(caster, room, request);
+  const core::Scan clean = simulate_scan(caster, room, request);
   ASSERT_EQ(clean.size(), 28800u);
   const double rate = 0.01;
   double expected = 0.0;
@@ -170,7 +170,7 @@ TEST(LidarPhysicsTest, DustReturnsFollowTheRatePerMetre) {
     expected += -std::expm1(-rate * (p.getVector3fMap().norm() - request.model.physics.min_range_m));
   }
   request.model.physics.dust_rate_per_m = rate;
-  const Scan dusty = simulate_scan(caster, room, request);
+  const core::Scan dusty = simulate_scan(caster, room, request);
   std::size_t dust = 0;
   for (const auto& p : dusty) {
     if (p.label != kDustLabel) continue;
@@ -184,7 +184,7 @@ TEST(LidarPhysicsTest, DustReturnsFollowTheRatePerMetre) {
   EXPECT_EQ(simulate_scan(caster, room, request).size(), 28800u);
 }
 
-void expect_identical(const Scan& a, const Scan& b) {
+void expect_identical(const core::Scan& a, const core::Scan& b) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(std::memcmp(&a[i].x, &b[i].x, sizeof(float) * 3), 0) << i;
@@ -203,12 +203,12 @@ TEST(LidarPhysicsTest, SingleEchoFastPathAgreesWithTheGeneralPath) {
   request.model = *lidar_model_by_name("os1_64");
   request.model.physics.range_noise_per_m = 0.001;
   request.model.physics.max_returns = 1;
-  request.T_world_sensor = make_pose({3.0, -1.0, 0.5}, {0.1, 0.0, 0.7});
+  request.T_world_sensor = core::make_pose({3.0, -1.0, 0.5}, {0.1, 0.0, 0.7});
   request.noise_seed = 17;
-  const Scan fast = simulate_scan(caster, room, request);
+  const core::Scan fast = simulate_scan(caster, room, request);
   // A dust rate too small to ever fire sends every beam through the general echo path.
   request.model.physics.dust_rate_per_m = 1e-15;
-  const Scan general = simulate_scan(caster, room, request);
+  const core::Scan general = simulate_scan(caster, room, request);
   ASSERT_GT(fast.size(), 60000u);
   ASSERT_LT(fast.size(), 65536u);  // some beams dropped out at grazing incidence on the far walls
   expect_identical(fast, general);
@@ -222,8 +222,8 @@ TEST(LidarPhysicsTest, EveryEffectOnOneAndTwoThreadsGiveBitIdenticalClouds) {
     ScanRequest request;
     request.model = *lidar_model_by_name(name);
     auto& p = request.model.physics;
-    p.angular_jitter_sigma_rad = deg_to_rad(0.05);
-    p.beam_divergence_rad = deg_to_rad(0.2);
+    p.angular_jitter_sigma_rad = core::deg_to_rad(0.05);
+    p.beam_divergence_rad = core::deg_to_rad(0.2);
     p.divergence_subrays = 5;
     p.return_rule = ReturnRule::kMean;
     p.dust_rate_per_m = 0.02;
@@ -231,9 +231,9 @@ TEST(LidarPhysicsTest, EveryEffectOnOneAndTwoThreadsGiveBitIdenticalClouds) {
     p.range_noise_per_m = 0.001;
     request.motion.velocity_mps = {1.0, 0.3, 0.0};
     request.motion.yaw_rate_radps = 0.5;
-    request.T_world_sensor = make_pose({0.5, 0.2, 0.1}, {0.0, 0.1, 0.3});
+    request.T_world_sensor = core::make_pose({0.5, 0.2, 0.1}, {0.0, 0.1, 0.3});
     request.noise_seed = 21;
-    Scan one, two;
+    core::Scan one, two;
     {
       // An arena of one: one worker, so the frame is cut into blocks as one thread cuts it.
       tbb::task_arena one_thread(1);

@@ -1,3 +1,4 @@
+#include "granary/core/cloud_file.hpp"
 #include "granary/sim/lidar_simulator.hpp"
 
 #include <gtest/gtest.h>
@@ -13,7 +14,7 @@
 
 #include "granary/scenes/warehouse.hpp"
 #include "granary/sim/lidar_catalogue.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 #include "../temp_path.hpp"
 
 namespace granary::sim {
@@ -29,7 +30,7 @@ class LidarSimulatorTest : public ::testing::Test {
     ScanRequest r;
     r.model = (*lidar_model_by_name("vlp16"));
     r.model.physics.range_noise_sigma_m = sigma_m;
-    r.T_world_sensor = make_pose({0.0, -4.0, 2.0}, {0.0, 0.0, 0.3});
+    r.T_world_sensor = core::make_pose({0.0, -4.0, 2.0}, {0.0, 0.0, 0.3});
     r.noise_seed = 7;
     return r;
   }
@@ -38,7 +39,7 @@ class LidarSimulatorTest : public ::testing::Test {
 TEST_F(LidarSimulatorTest, OneVlp16RevolutionWithoutDropoutReturnsEveryBeam) {
   ScanRequest request = vlp16_at_centre(0.015);
   request.model.physics.dropout = false;
-  const Scan scan = simulate_scan(caster, scene, request);
+  const core::Scan scan = simulate_scan(caster, scene, request);
   EXPECT_EQ(scan.size(), 16u * 1800u);  // a closed hall, every surface inside the range limit
   std::vector<int> per_ring(16, 0);
   for (const auto& p : scan) ++per_ring[p.ring];
@@ -47,7 +48,7 @@ TEST_F(LidarSimulatorTest, OneVlp16RevolutionWithoutDropoutReturnsEveryBeam) {
 
 TEST_F(LidarSimulatorTest, NoiseFreePointsLieOnTheirTruePlanes) {
   const ScanRequest request = vlp16_at_centre(0.0);
-  const Scan scan = simulate_scan(caster, scene, request);
+  const core::Scan scan = simulate_scan(caster, scene, request);
   std::size_t on_planes = 0;
   for (const auto& p : scan) {
     if (p.plane_id < 0) continue;
@@ -59,10 +60,10 @@ TEST_F(LidarSimulatorTest, NoiseFreePointsLieOnTheirTruePlanes) {
 }
 
 TEST_F(LidarSimulatorTest, RingElevationsAreRecoveredFromThePoints) {
-  const Scan scan = simulate_scan(caster, scene, vlp16_at_centre(0.0));
+  const core::Scan scan = simulate_scan(caster, scene, vlp16_at_centre(0.0));
   const double expected_deg[16] = {-15, -13, -11, -9, -7, -5, -3, -1, 1, 3, 5, 7, 9, 11, 13, 15};
   for (const auto& p : scan) {
-    const double e = rad_to_deg(std::atan2(p.z, std::hypot(p.x, p.y)));
+    const double e = core::rad_to_deg(std::atan2(p.z, std::hypot(p.x, p.y)));
     ASSERT_NEAR(e, expected_deg[p.ring], 0.01);
   }
 }
@@ -70,9 +71,9 @@ TEST_F(LidarSimulatorTest, RingElevationsAreRecoveredFromThePoints) {
 TEST_F(LidarSimulatorTest, RangeNoiseHasTheConfiguredSigma) {
   const double sigma = 0.03;
   ScanRequest request = vlp16_at_centre(sigma);
-  const Scan noisy = simulate_scan(caster, scene, request);
+  const core::Scan noisy = simulate_scan(caster, scene, request);
   request.model.physics.range_noise_sigma_m = 0.0;
-  const Scan exact = simulate_scan(caster, scene, request);
+  const core::Scan exact = simulate_scan(caster, scene, request);
   ASSERT_EQ(noisy.size(), exact.size());  // all beams hit, far inside the range limits
   double sum = 0.0;
   double sum_sq = 0.0;
@@ -89,8 +90,8 @@ TEST_F(LidarSimulatorTest, RangeNoiseHasTheConfiguredSigma) {
 
 TEST_F(LidarSimulatorTest, SameSeedSameScanWhateverTheThreadCount) {
   const ScanRequest request = vlp16_at_centre(0.02);
-  Scan one;
-  Scan two;
+  core::Scan one;
+  core::Scan two;
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
     one = simulate_scan(caster, scene, request);
@@ -106,7 +107,7 @@ TEST_F(LidarSimulatorTest, SameSeedSameScanWhateverTheThreadCount) {
   }
   ScanRequest other = request;
   other.noise_seed = 8;
-  const Scan three = simulate_scan(caster, scene, other);
+  const core::Scan three = simulate_scan(caster, scene, other);
   EXPECT_NE(three[0].getVector3fMap(), one[0].getVector3fMap());
 }
 
@@ -121,7 +122,7 @@ TEST_F(LidarSimulatorTest, BlocksFinishedOutOfOrderStillMakeTheOneThreadScan) {
       request.model.physics.dust_rate_per_m = 0.01;
       request.model.physics.max_returns = 2;
     }
-    Scan one;
+    core::Scan one;
     {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
       one = simulate_scan(caster, scene, request);
@@ -130,11 +131,11 @@ TEST_F(LidarSimulatorTest, BlocksFinishedOutOfOrderStillMakeTheOneThreadScan) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 8);
     tbb::task_arena arena(8);
     for (int round = 0; round < 3; ++round) {
-      Scan many;
+      core::Scan many;
       arena.execute([&] { many = simulate_scan(caster, scene, request); });
       ASSERT_EQ(many.size(), one.size()) << "general " << general << ", round " << round;
       for (std::size_t i = 0; i < one.size(); ++i) {
-        ASSERT_EQ(std::memcmp(&many[i], &one[i], sizeof(LidarPoint)), 0)
+        ASSERT_EQ(std::memcmp(&many[i], &one[i], sizeof(core::LidarPoint)), 0)
             << "general " << general << ", round " << round << ", point " << i;
       }
     }
@@ -172,14 +173,14 @@ TEST_F(LidarSimulatorTest, TheAvx512AndPortablePathsGiveTheSameCloud) {
       ScanRequest request = vlp16_at_centre(0.0);
       request.model = *lidar_model_by_name(model);
       v.apply(request.model.physics);
-      const Scan vector = simulate_scan(caster, scene, request);
+      const core::Scan vector = simulate_scan(caster, scene, request);
       request.simd = Simd::kScalar;
-      const Scan scalar = simulate_scan(caster, scene, request);
+      const core::Scan scalar = simulate_scan(caster, scene, request);
       ASSERT_EQ(vector.size(), scalar.size()) << model << ", " << v.name;
       ASSERT_GT(vector.size(), 1000u) << model << ", " << v.name;
       for (std::size_t i = 0; i < vector.size(); ++i) {
         // The whole 32-byte point, padding included: both paths write it as zero.
-        ASSERT_EQ(std::memcmp(&vector[i], &scalar[i], sizeof(LidarPoint)), 0)
+        ASSERT_EQ(std::memcmp(&vector[i], &scalar[i], sizeof(core::LidarPoint)), 0)
             << model << ", " << v.name << ": point " << i << " at " << vector[i].getVector3fMap().transpose()
             << " vs " << scalar[i].getVector3fMap().transpose();
       }
@@ -190,7 +191,7 @@ TEST_F(LidarSimulatorTest, TheAvx512AndPortablePathsGiveTheSameCloud) {
 }
 
 TEST_F(LidarSimulatorTest, PointsCarryTheTruthOfTheFaceHit) {
-  const Scan scan = simulate_scan(caster, scene, vlp16_at_centre(0.0));
+  const core::Scan scan = simulate_scan(caster, scene, vlp16_at_centre(0.0));
   std::set<int> labels;
   for (const auto& p : scan) labels.insert(p.label);
   for (auto c : {scenes::SemanticClass::kGrain, scenes::SemanticClass::kWall, scenes::SemanticClass::kRoof,
@@ -201,15 +202,15 @@ TEST_F(LidarSimulatorTest, PointsCarryTheTruthOfTheFaceHit) {
 
 TEST_F(LidarSimulatorTest, SensorOutsideTheHallSeesOnlyTheHall) {
   ScanRequest request = vlp16_at_centre(0.0);
-  request.T_world_sensor = make_pose({0.0, 0.0, 200.0}, {0.0, 0.0, 0.0});  // far above
+  request.T_world_sensor = core::make_pose({0.0, 0.0, 200.0}, {0.0, 0.0, 0.0});  // far above
   EXPECT_EQ(simulate_scan(caster, scene, request).size(), 0u);
 }
 
 TEST_F(LidarSimulatorTest, PcdRoundTripKeepsEveryField) {
-  const Scan scan = simulate_scan(caster, scene, vlp16_at_centre(0.02));
+  const core::Scan scan = simulate_scan(caster, scene, vlp16_at_centre(0.02));
   const std::string path = granary::testing::unique_temp_path("granary_scan", ".pcd").string();
-  write_scan_pcd(path, scan);
-  const Scan back = read_scan_pcd(path);
+  core::write_scan_pcd(path, scan);
+  const core::Scan back = core::read_scan_pcd(path);
   std::remove(path.c_str());
   ASSERT_EQ(back.size(), scan.size());
   for (std::size_t i = 0; i < scan.size(); i += 101) {

@@ -1,6 +1,6 @@
 // Motion distortion: a robot driving at a wall during a sweep sees the wall where the analytic
 // model puts it at each firing time; deskew brings every point back onto its plane.
-#include "granary/sim/motion.hpp"
+#include "granary/core/motion.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,20 +8,20 @@
 
 #include "granary/sim/lidar_catalogue.hpp"
 #include "granary/sim/lidar_simulator.hpp"
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 #include "test_scenes.hpp"
 
 namespace granary::sim {
 namespace {
 
 TEST(BaseMotionTest, ConstantTwistIntegratesToAnArc) {
-  BaseMotion m;
+  core::BaseMotion m;
   m.velocity_mps = {2.0, 0.0, 0.0};
-  m.yaw_rate_radps = kPi / 2;  // a quarter turn in 1 s on a circle of radius 2 / (pi / 2)
+  m.yaw_rate_radps = core::kPi / 2;  // a quarter turn in 1 s on a circle of radius 2 / (pi / 2)
   const Eigen::Isometry3d T = m.T_base0_base(1.0);
-  const double radius = 2.0 / (kPi / 2);
+  const double radius = 2.0 / (core::kPi / 2);
   EXPECT_TRUE(T.translation().isApprox(Eigen::Vector3d(radius, radius, 0.0), 1e-12));
-  EXPECT_NEAR(rpy_of(T.linear()).z(), kPi / 2, 1e-12);
+  EXPECT_NEAR(core::rpy_of(T.linear()).z(), core::kPi / 2, 1e-12);
   m.yaw_rate_radps = 0.0;  // the straight-line limit
   EXPECT_TRUE(m.T_base0_base(0.5).translation().isApprox(Eigen::Vector3d(1.0, 0.0, 0.0), 1e-12));
 }
@@ -43,8 +43,8 @@ class MotionDistortionTest : public ::testing::Test {
 TEST_F(MotionDistortionTest, DrivingAtAWallMatchesTheAnalyticDistortionAndDeskewRemovesIt) {
   const double v = 2.0;
   request.motion.velocity_mps = {v, 0.0, 0.0};
-  const Scan scan = simulate_scan(caster, room, request);
-  const Scan fixed = deskew(scan, request.motion, request.T_base_sensor, 0.0);
+  const core::Scan scan = simulate_scan(caster, room, request);
+  const core::Scan fixed = core::deskew(scan, request.motion, request.T_base_sensor, 0.0);
   ASSERT_EQ(fixed.size(), scan.size());
   std::size_t on_wall = 0;
   double widest = 0.0;
@@ -62,11 +62,11 @@ TEST_F(MotionDistortionTest, DrivingAtAWallMatchesTheAnalyticDistortionAndDeskew
 
 TEST_F(MotionDistortionTest, DeskewUndoesTurningAndDrivingOnEveryPlane) {
   request.motion.velocity_mps = {1.5, -0.5, 0.0};
-  request.motion.yaw_rate_radps = deg_to_rad(90.0);
-  request.T_base_sensor = make_pose({0.3, 0.0, 0.5}, {0.0, 0.05, 0.2});
-  request.T_world_sensor = make_pose({1.0, 2.0, 0.0}, {0.0, 0.0, 0.4}) * request.T_base_sensor;
-  const Scan scan = simulate_scan(caster, room, request);
-  const Scan fixed = deskew(scan, request.motion, request.T_base_sensor, 0.0);
+  request.motion.yaw_rate_radps = core::deg_to_rad(90.0);
+  request.T_base_sensor = core::make_pose({0.3, 0.0, 0.5}, {0.0, 0.05, 0.2});
+  request.T_world_sensor = core::make_pose({1.0, 2.0, 0.0}, {0.0, 0.0, 0.4}) * request.T_base_sensor;
+  const core::Scan scan = simulate_scan(caster, room, request);
+  const core::Scan fixed = core::deskew(scan, request.motion, request.T_base_sensor, 0.0);
   double raw_worst = 0.0;
   double fixed_worst = 0.0;
   for (std::size_t i = 0; i < scan.size(); ++i) {
@@ -79,7 +79,7 @@ TEST_F(MotionDistortionTest, DeskewUndoesTurningAndDrivingOnEveryPlane) {
   EXPECT_GT(raw_worst, 0.1);
   EXPECT_LT(fixed_worst, 3e-3);
   // Deskewed to the end of the sweep instead, the first points move by the motion in between.
-  const Scan there = deskew(scan, request.motion, request.T_base_sensor, 0.1);
+  const core::Scan there = core::deskew(scan, request.motion, request.T_base_sensor, 0.1);
   EXPECT_GT((there[0].getVector3fMap() - scan[0].getVector3fMap()).norm(), 0.05);
 }
 

@@ -53,7 +53,7 @@ TEST(RandomTest, TabulatedNormalFollowsTheExactQuantile) {
 
 TEST(RandomTest, CounterBasedNormalsHaveZeroMeanAndUnitVariance) {
   const float* pairs = normal_quantile_pairs();
-  const std::uint64_t seed = derive_seed(11, stream_id("random_test"));
+  const std::uint64_t seed = core::derive_seed(11, core::stream_id("random_test"));
   const int n = 1000000;
   double sum = 0.0, sum_sq = 0.0, beyond_three = 0.0;
   for (int i = 0; i < n; ++i) {

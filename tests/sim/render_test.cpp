@@ -66,14 +66,14 @@ TEST(RenderTest, RejectsAnAbsurdSize) {
 
 TEST(RenderTest, WritesAPngAndNamesAFileItCannotWrite) {
   const fs::path png = granary::testing::unique_temp_path("granary_render", ".png");
-  write_png(render_scene(scenes::make_silo({}), {View::kTop, 32, 32}), png.string());
+  core::write_png(png.string(), render_scene(scenes::make_silo({}), {View::kTop, 32, 32}));
   std::ifstream in(png, std::ios::binary);
   char magic[4] = {};
   in.read(magic, 4);
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
   fs::remove(png);
   try {
-    write_png(render_scene(scenes::make_silo({}), {View::kTop, 32, 32}), "/nonexistent/dir/x.png");
+    core::write_png("/nonexistent/dir/x.png", render_scene(scenes::make_silo({}), {View::kTop, 32, 32}));
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/x.png"), std::string::npos);

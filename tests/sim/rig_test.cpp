@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 
 namespace granary::sim {
 namespace {
@@ -28,7 +28,7 @@ TEST(RigTest, DefaultRigIsThePapersThreeLidars) {
 }
 
 TEST(PerturbTest, SameSeedSamePerturbation) {
-  const Eigen::Isometry3d T = make_pose({1, 0, 2}, {0.1, 0.2, 0.3});
+  const Eigen::Isometry3d T = core::make_pose({1, 0, 2}, {0.1, 0.2, 0.3});
   const PerturbationSettings s;
   EXPECT_TRUE(perturb(T, s, 42, "top").isApprox(perturb(T, s, 42, "top"), 0.0));
   EXPECT_FALSE(perturb(T, s, 42, "top").isApprox(perturb(T, s, 43, "top"), 1e-9));
@@ -36,13 +36,13 @@ TEST(PerturbTest, SameSeedSamePerturbation) {
 }
 
 TEST(PerturbTest, ZeroSigmaIsTheTruth) {
-  const Eigen::Isometry3d T = make_pose({1, 0, 2}, {0.1, 0.2, 0.3});
+  const Eigen::Isometry3d T = core::make_pose({1, 0, 2}, {0.1, 0.2, 0.3});
   EXPECT_TRUE(perturb(T, {0.0, 0.0}, 5, "top").isApprox(T, 1e-15));
 }
 
 TEST(PerturbTest, ErrorsHaveTheConfiguredSigmaPerAxis) {
-  const Eigen::Isometry3d T = make_pose({0.3, -0.1, 1.5}, {0.0, 0.1, 2.0});
-  const PerturbationSettings s{deg_to_rad(2.0), 0.05};
+  const Eigen::Isometry3d T = core::make_pose({0.3, -0.1, 1.5}, {0.0, 0.1, 2.0});
+  const PerturbationSettings s{core::deg_to_rad(2.0), 0.05};
   const int n = 4000;
   Eigen::Vector3d sum_sq_rot = Eigen::Vector3d::Zero();
   Eigen::Vector3d sum_sq_trans = Eigen::Vector3d::Zero();

@@ -13,19 +13,10 @@
 #include "granary/eval/pipeline_config.hpp"
 #include "granary/eval/point_to_plane.hpp"
 #include "granary/registration/pipeline.hpp"
-#include "granary/sim/lidar_point.hpp"
-#include "granary/sim/motion.hpp"
+#include "granary/core/lidar_point.hpp"
+#include "granary/core/motion.hpp"
 
 namespace granary::eval {
-
-// A PCD or PLY file's xyz (other fields ignored; points with a non-finite coordinate dropped).
-// Throws ConfigError naming the file when it cannot be read or holds no finite point.
-registration::Cloud::Ptr load_cloud(const std::string& path);
-
-// The cloud with each point's time since the scan's start, from a field `time` (seconds, as
-// granary and the Velodyne driver write it) or `t` (nanoseconds, as Ouster's driver writes it).
-// Throws ConfigError naming the file when it has neither.
-sim::Scan load_timed_scan(const std::string& path);
 
 struct CloudInput {
   std::string name;  // the sensor (and frame) name
@@ -45,7 +36,7 @@ struct CloudRegistrationOutcome {
   // The truth-free metrics of the estimate: RANSAC planar consistency and map quality.
   CloudEvaluationSettings evaluation_settings;
   CloudEvaluation evaluation;
-  sim::BaseMotion motion;  // the robot's twist during the scans, removed before registering
+  core::BaseMotion motion;  // the robot's twist during the scans, removed before registering
 
   const registration::SensorCloud& sensor(const std::string& name) const;
 };
@@ -58,7 +49,7 @@ struct CloudRegistrationOutcome {
 CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, const std::optional<Extrinsics>& initial,
                                          const std::string& initial_source, const PipelineConfig& config,
                                          const PointToPlaneSettings& evaluation = {},
-                                         const sim::BaseMotion& motion = {});
+                                         const core::BaseMotion& motion = {});
 
 nlohmann::json cloud_report_json(const CloudRegistrationOutcome& outcome);
 

@@ -13,7 +13,7 @@
 #include "granary/eval/point_to_plane.hpp"
 #include "granary/registration/pipeline.hpp"
 #include "granary/scenes/scene_spec.hpp"
-#include "granary/sim/motion.hpp"
+#include "granary/core/motion.hpp"
 #include "granary/sim/rig.hpp"
 
 namespace granary::eval {
@@ -24,7 +24,7 @@ struct ExperimentConfig {
   std::uint64_t seed = 1;
   scenes::SceneSpec scene;  // default: the preset warehouse-equipment
   Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();  // at t = 0, when every sweep starts
-  sim::BaseMotion motion;  // the robot's constant twist during the sweeps (none by default)
+  core::BaseMotion motion;  // the robot's constant twist during the sweeps (none by default)
   bool deskew = false;     // the pipeline removes the motion from each scan before registering
   sim::Rig rig;
   sim::PerturbationSettings initial_error;

@@ -13,14 +13,14 @@
 #include "granary/eval/pose_error.hpp"
 #include "granary/registration/pipeline.hpp"
 #include "granary/scenes/scene.hpp"
-#include "granary/sim/lidar_point.hpp"
+#include "granary/core/lidar_point.hpp"
 
 namespace granary::eval {
 
 struct SimulatedSensor {
   sim::SensorMount mount;  // mount.T_base_sensor is the truth
   Eigen::Isometry3d T_base_sensor_init = Eigen::Isometry3d::Identity();
-  sim::Scan scan;  // sensor frame
+  core::Scan scan;  // sensor frame
 };
 
 struct ResultRow {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "granary/sim/config_reader.hpp"
+#include "granary/core/config_reader.hpp"
 #include "granary/sim/lidar_model.hpp"
 
 namespace granary::sim {

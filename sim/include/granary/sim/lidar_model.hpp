@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "granary/sim/lidar_physics.hpp"
+#include "granary/core/units.hpp"
 
 namespace granary::sim {
 
@@ -77,9 +78,9 @@ struct Beam {
 // Azimuth window (sensor frame, about z, from x towards y) outside which no beam is fired:
 // models the part of the sweep blocked by the robot body on a given mount.
 struct AzimuthWindow {
-  double min_rad = -3.14159265358979323846;
-  double max_rad = 3.14159265358979323846;
-  bool full() const { return max_rad - min_rad >= 2 * 3.14159265358979323846 - 1e-12; }
+  double min_rad = -core::kPi;
+  double max_rad = core::kPi;
+  bool full() const { return max_rad - min_rad >= 2 * core::kPi - 1e-12; }
   bool contains(double azimuth_rad) const;
 };
 

@@ -10,8 +10,8 @@
 #include "granary/scenes/scene.hpp"
 #include "granary/sim/embree_scene.hpp"
 #include "granary/sim/lidar_model.hpp"
-#include "granary/sim/lidar_point.hpp"
-#include "granary/sim/motion.hpp"
+#include "granary/core/lidar_point.hpp"
+#include "granary/core/motion.hpp"
 
 namespace granary::sim {
 
@@ -27,7 +27,7 @@ struct ScanRequest {
   AzimuthWindow window;
   Eigen::Isometry3d T_world_sensor = Eigen::Isometry3d::Identity();  // at the start of the scan
   // Robot motion during the scan; each point is then in the sensor frame of its firing time.
-  BaseMotion motion;
+  core::BaseMotion motion;
   Eigen::Isometry3d T_base_sensor = Eigen::Isometry3d::Identity();  // where the motion applies
   std::uint64_t noise_seed = 0;  // the seed of this scan's random stream
   Simd simd = Simd::kAuto;
@@ -35,13 +35,9 @@ struct ScanRequest {
 
 // Beams that miss, drop out, or return outside [min_range, range limit] produce no point. The
 // scan is a pure function of the request: bit-identical for any thread count.
-Scan simulate_scan(const RayCaster& caster, const scenes::Scene& scene, const ScanRequest& request);
+core::Scan simulate_scan(const RayCaster& caster, const scenes::Scene& scene, const ScanRequest& request);
 // The same into `scan`, reusing its memory: a sensor stream simulated frame after frame.
 void simulate_scan_into(const RayCaster& caster, const scenes::Scene& scene, const ScanRequest& request,
-                        Scan& scan);
-
-// Writes a scan as binary PCD; throws std::runtime_error naming the path on failure.
-void write_scan_pcd(const std::string& path, const Scan& scan);
-Scan read_scan_pcd(const std::string& path);
+                        core::Scan& scan);
 
 }  // namespace granary::sim

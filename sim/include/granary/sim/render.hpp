@@ -2,10 +2,10 @@
 // class, with the roof and back faces cut away so that the inside of a hall shows.
 #pragma once
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "granary/core/png_image.hpp"
 #include "granary/scenes/scene.hpp"
 
 namespace granary::sim {
@@ -19,16 +19,7 @@ struct RenderSettings {
   int height_px = 400;
 };
 
-struct Image {
-  int width_px = 0;
-  int height_px = 0;
-  std::vector<std::uint8_t> rgb;  // row-major from the top row, 3 bytes a pixel
-};
-
 // Throws std::invalid_argument for a size outside [16, 8192] pixels.
-Image render_scene(const scenes::Scene& scene, const RenderSettings& settings);
-
-// Writes an 8-bit RGB PNG (libpng); throws std::runtime_error naming the file.
-void write_png(const Image& image, const std::string& path);
+core::RgbImage render_scene(const scenes::Scene& scene, const RenderSettings& settings);
 
 }  // namespace granary::sim

@@ -1,9 +1,9 @@
-#include "granary/sim/pose.hpp"
+#include "granary/core/pose.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace granary::sim {
+namespace granary::core {
 
 Eigen::Isometry3d make_pose(const Eigen::Vector3d& xyz_m, const Eigen::Vector3d& rpy_rad) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -35,4 +35,4 @@ double rotation_angle(const Eigen::Matrix3d& R) {
   return std::atan2(0.5 * s.norm(), 0.5 * (R.trace() - 1.0));
 }
 
-}  // namespace granary::sim
+}  // namespace granary::core

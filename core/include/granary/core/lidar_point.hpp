@@ -1,6 +1,6 @@
-// A simulated LiDAR return, in the sensor's own frame, with its truth. Registered as a PCL point
-// type so scans are pcl::PointCloud and write to PCD with fields
-// x y z intensity ring time label plane_id.
+// A LiDAR return in the sensor's own frame: a simulated one carries its truth (label, plane id),
+// a real one its time for deskewing. Registered as a PCL point type so scans are pcl::PointCloud
+// and write to PCD with fields x y z intensity ring time label plane_id.
 #pragma once
 
 #define PCL_NO_PRECOMPILE
@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace granary::sim {
+namespace granary::core {
 
 // 32 bytes, two 16-byte halves: x y z intensity | ring time label plane_id (PCL's
 // PCL_ADD_POINT4D would pad x y z to 16 bytes and the point to 48; a dense frame writes a third
@@ -31,9 +31,9 @@ static_assert(sizeof(LidarPoint) == 32 && offsetof(LidarPoint, y) == 4 && offset
 
 using Scan = pcl::PointCloud<LidarPoint>;
 
-}  // namespace granary::sim
+}  // namespace granary::core
 
-POINT_CLOUD_REGISTER_POINT_STRUCT(granary::sim::LidarPoint,
+POINT_CLOUD_REGISTER_POINT_STRUCT(granary::core::LidarPoint,
                                   (float, x, x)(float, y, y)(float, z, z)(float, intensity, intensity)(
                                       std::uint16_t, ring, ring)(float, time, time)(
                                       std::uint16_t, label, label)(std::int32_t, plane_id, plane_id))

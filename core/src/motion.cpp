@@ -1,8 +1,8 @@
-#include "granary/sim/motion.hpp"
+#include "granary/core/motion.hpp"
 
 #include <cmath>
 
-namespace granary::sim {
+namespace granary::core {
 
 Eigen::Isometry3d BaseMotion::T_base0_base(double t) const {
   const double w = yaw_rate_radps;
@@ -36,4 +36,4 @@ Scan deskew(const Scan& scan, const BaseMotion& motion, const Eigen::Isometry3d&
   return out;
 }
 
-}  // namespace granary::sim
+}  // namespace granary::core

@@ -11,21 +11,9 @@
 #include <string>
 #include <vector>
 
-namespace granary::sim {
+#include "granary/core/config_error.hpp"
 
-// Invalid input to granary, named by file and field: the command line prints what() as its one
-// line on stderr and exits with code 2.
-class ConfigError : public std::runtime_error {
- public:
-  // "FILE[:LINE]: FIELD: MESSAGE" (field may be empty for file-level errors); the message says
-  // what was expected ("expected a positive number, got '-1'").
-  ConfigError(const std::string& file, int line, const std::string& field, const std::string& message);
-  std::string file;
-  int line = 0;
-  std::string field;
-  std::string message;
-};
-
+namespace granary::core {
 
 class MapReader {
  public:
@@ -76,10 +64,7 @@ void validated(MapReader& r, Validate&& validate) {
   }
 }
 
-// The whole text of a file; throws ConfigError "PATH: cannot open the <what>".
-std::string read_text_file(const std::string& path, const std::string& what);
-
 // Requires `node` to be a YAML map (or absent); names the field otherwise.
 MapReader child_map(MapReader& parent, const std::string& key);
 
-}  // namespace granary::sim
+}  // namespace granary::core

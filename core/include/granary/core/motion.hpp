@@ -5,9 +5,9 @@
 
 #include <Eigen/Geometry>
 
-#include "granary/sim/lidar_point.hpp"
+#include "granary/core/lidar_point.hpp"
 
-namespace granary::sim {
+namespace granary::core {
 
 struct BaseMotion {
   Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();  // in the base frame, turning with it
@@ -22,4 +22,4 @@ struct BaseMotion {
 // under the constant-twist model: the motion-compensation step of a LiDAR odometry front end.
 Scan deskew(const Scan& scan, const BaseMotion& motion, const Eigen::Isometry3d& T_base_sensor, double t_ref_s = 0.0);
 
-}  // namespace granary::sim
+}  // namespace granary::core

@@ -1,27 +1,8 @@
-#include "granary/sim/config_reader.hpp"
+#include "granary/core/config_reader.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
-
-namespace granary::sim {
-
-ConfigError::ConfigError(const std::string& file_, int line_, const std::string& field_, const std::string& message_)
-    : std::runtime_error(file_ + (line_ > 0 ? ":" + std::to_string(line_) : "") + ": " +
-                         (field_.empty() ? "" : field_ + ": ") + message_),
-      file(file_),
-      line(line_),
-      field(field_),
-      message(message_) {}
-
-std::string read_text_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, "", "cannot open the " + what);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+namespace granary::core {
 
 namespace {
 
@@ -190,4 +171,4 @@ MapReader child_map(MapReader& parent, const std::string& key) {
   return MapReader(parent.file(), parent.node(key), parent.field(key));
 }
 
-}  // namespace granary::sim
+}  // namespace granary::core
