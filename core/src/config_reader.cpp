@@ -54,13 +54,14 @@ double MapReader::number(const std::string& key, double fallback) {
 
 double MapReader::positive(const std::string& key, double fallback) {
   const double v = number(key, fallback);
-  if (!(v > 0.0)) fail(key, "expected a positive number, got " + std::to_string(v));
+  // The value as the file wrote it ("-0.1", not std::to_string's "-0.100000").
+  if (!(v > 0.0)) fail(key, "expected a positive number, got " + (has(key) ? shown(node_[key]) : std::to_string(v)));
   return v;
 }
 
 double MapReader::non_negative(const std::string& key, double fallback) {
   const double v = number(key, fallback);
-  if (!(v >= 0.0)) fail(key, "expected a non-negative number, got " + std::to_string(v));
+  if (!(v >= 0.0)) fail(key, "expected a non-negative number, got " + (has(key) ? shown(node_[key]) : std::to_string(v)));
   return v;
 }
 

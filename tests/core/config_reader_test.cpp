@@ -4,19 +4,12 @@
 
 #include <string>
 
+#include "../config_error_of.hpp"
+
 namespace granary::core {
 namespace {
 
-// The first line of what `read` throws, or "" when it does not throw a ConfigError.
-template <class Read>
-std::string error_of(Read&& read) {
-  try {
-    read();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using granary::testing::config_error_of;
 
 TEST(ConfigErrorTest, NamesFileLineAndField) {
   const ConfigError e("rig.yaml", 7, "sensors.top.rate_hz", "expected a positive number, got '-1'");
@@ -35,7 +28,7 @@ TEST(MapReaderTest, ReadsNumbersWithinTheirRangeAndFallsBackWhenAbsent) {
 }
 
 TEST(MapReaderTest, AnOutOfRangeNumberNamesItsDottedFieldAndLine) {
-  const std::string what = error_of([] {
+  const std::string what = config_error_of([] {
     MapReader r("x.yaml", YAML::Load("a: 1\nleaf_m: -0.1\n"), "pipeline");
     r.positive("leaf_m", 1.0);
   });
@@ -43,7 +36,7 @@ TEST(MapReaderTest, AnOutOfRangeNumberNamesItsDottedFieldAndLine) {
 }
 
 TEST(MapReaderTest, AnUnreadKeyIsRejectedSoThatATypoIsAnError) {
-  const std::string what = error_of([] {
+  const std::string what = config_error_of([] {
     MapReader r("x.yaml", YAML::Load("{leaf_m: 0.2, leaf_size: 0.3}"), "");
     r.positive("leaf_m", 1.0);
     r.reject_unknown();
@@ -52,18 +45,18 @@ TEST(MapReaderTest, AnUnreadKeyIsRejectedSoThatATypoIsAnError) {
 }
 
 TEST(MapReaderTest, AScalarWhereAMapBelongsIsNamed) {
-  const std::string what = error_of([] { MapReader("x.yaml", YAML::Load("5"), "scene"); });
+  const std::string what = config_error_of([] { MapReader("x.yaml", YAML::Load("5"), "scene"); });
   EXPECT_NE(what.find("scene: expected a map of fields"), std::string::npos) << what;
 }
 
 TEST(MapReaderTest, VectorsNeedTheirExactSize) {
   MapReader r("x.yaml", YAML::Load("{xyz_m: [1, 2, 3], uv: [1, 2, 3]}"), "");
   EXPECT_EQ(r.vec3("xyz_m", Eigen::Vector3d::Zero()), Eigen::Vector3d(1, 2, 3));
-  EXPECT_NE(error_of([&] { r.vec2("uv", Eigen::Vector2d::Zero()); }), "");
+  EXPECT_NE(config_error_of([&] { r.vec2("uv", Eigen::Vector2d::Zero()); }), "");
 }
 
 TEST(ReadTextFileTest, AMissingFileIsAConfigErrorNamingIt) {
-  EXPECT_EQ(error_of([] { read_text_file("/nonexistent/granary.yaml", "experiment file"); }),
+  EXPECT_EQ(config_error_of([] { read_text_file("/nonexistent/granary.yaml", "experiment file"); }),
             "/nonexistent/granary.yaml: cannot open the experiment file");
 }
 
