@@ -7,8 +7,9 @@ add_executable(granary
   cmd_simulate.cpp
   cmd_evaluate.cpp
   cmd_scene.cpp
+  cloud_argument.cpp
 )
-target_link_libraries(granary PRIVATE granary_eval CLI11::CLI11)
+target_link_libraries(granary PRIVATE granary_studies CLI11::CLI11)
 granary_target_options(granary)
 # The executable sits at the top of build/, where the scripts and README expect it.
 set_target_properties(granary PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "command.hpp"
-#include "granary/eval/regression_check.hpp"
+#include "granary/studies/regression_check.hpp"
 
 namespace granary::apps {
 namespace {
@@ -15,8 +15,8 @@ struct CheckArgs {
 };
 
 int run_check(const CheckArgs& a) {
-  const auto checks = eval::load_baseline(a.baseline);
-  const auto regressions = eval::check_against_baseline(a.target, checks);
+  const auto checks = studies::load_baseline(a.baseline);
+  const auto regressions = studies::check_against_baseline(a.target, checks);
   for (const auto& r : regressions) std::cout << "REGRESSION " << r.message << "\n";
   std::cout << "granary: " << checks.size() - regressions.size() << " of " << checks.size() << " checks pass against "
             << a.baseline << "\n";

@@ -10,13 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "cloud_argument.hpp"
 #include "command.hpp"
+#include "granary/experiment/cloud_report.hpp"
 #include "granary/core/cloud_file.hpp"
-#include "granary/eval/cloud_registration.hpp"
-#include "granary/eval/cloud_evaluation.hpp"
+#include "granary/experiment/cloud_registration.hpp"
+#include "granary/metrics/cloud_evaluation.hpp"
 #include "granary/core/config_error.hpp"
-#include "granary/eval/report.hpp"
-#include "granary/eval/top_view.hpp"
+#include "granary/experiment/report.hpp"
+#include "granary/experiment/top_view.hpp"
 
 namespace granary::apps {
 namespace {
@@ -31,16 +33,16 @@ struct EvaluateOptions {
 
 std::map<std::string, Eigen::Isometry3d> extrinsics_map(const std::string& path) {
   std::map<std::string, Eigen::Isometry3d> out;
-  for (const auto& e : eval::read_extrinsics_yaml(path).sensors) out[e.sensor] = e.T_base_sensor;
+  for (const auto& e : experiment::read_extrinsics_yaml(path).sensors) out[e.sensor] = e.T_base_sensor;
   return out;
 }
 
 int evaluate(const EvaluateOptions& o) {
   namespace fs = std::filesystem;
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // errors are ours, one line
-  std::vector<eval::NamedCloud> clouds;
+  std::vector<metrics::NamedCloud> clouds;
   for (const auto& arg : o.clouds) {
-    const eval::CloudInput input = eval::parse_cloud_argument(arg);
+    const experiment::CloudInput input = parse_cloud_argument(arg);
     for (const auto& c : clouds) {
       if (c.name == input.name) {
         throw core::ConfigError("--cloud", 0, "", "expected each sensor name once, got '" + input.name + "' twice");
@@ -67,12 +69,12 @@ int evaluate(const EvaluateOptions& o) {
     }
   }
 
-  const eval::CloudEvaluationSettings settings;
+  const metrics::CloudEvaluationSettings settings;
   std::cerr << "granary: evaluating " << clouds.size() << " clouds against '" << reference << "'\n";
-  const eval::CloudEvaluation e =
-      eval::evaluate_clouds(clouds, est, reference, o.truth.empty() ? nullptr : &gt, settings);
+  const metrics::CloudEvaluation e =
+      metrics::evaluate_clouds(clouds, est, reference, o.truth.empty() ? nullptr : &gt, settings);
   fs::create_directories(o.out);
-  nlohmann::json j = eval::cloud_evaluation_json(e, settings);
+  nlohmann::json j = experiment::cloud_evaluation_json(e, settings);
   j["extrinsics_file"] = o.extrinsics;
   j["truth_file"] = o.truth;
   j["clouds"] = nlohmann::json::array();
@@ -87,9 +89,9 @@ int evaluate(const EvaluateOptions& o) {
     if (!out) throw std::runtime_error((fs::path(o.out) / name).string() + ": cannot write");
   };
   write("report.json", j.dump(2) + "\n");
-  const std::string md = eval::cloud_evaluation_markdown(e, o.extrinsics);
+  const std::string md = experiment::cloud_evaluation_markdown(e, o.extrinsics);
   write("report.md", md);
-  eval::write_top_view_png((fs::path(o.out) / "top_view.png").string(), *e.merged, e.merged_sensor_index);
+  experiment::write_top_view_png((fs::path(o.out) / "top_view.png").string(), *e.merged, e.merged_sensor_index);
   std::cout << md << "\nwrote " << o.out << "/report.json, " << o.out << "/report.md, " << o.out << "/top_view.png\n";
   return kExitOk;
 }

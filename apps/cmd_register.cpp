@@ -6,11 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "cloud_argument.hpp"
 #include "command.hpp"
-#include "granary/eval/cloud_registration.hpp"
+#include "granary/experiment/cloud_registration.hpp"
 #include "granary/core/config_error.hpp"
-#include "granary/eval/extrinsics.hpp"
-#include "granary/eval/pipeline_config.hpp"
+#include "granary/experiment/extrinsics.hpp"
+#include "granary/experiment/pipeline_config.hpp"
 #include "granary/core/motion.hpp"
 #include "granary/core/pose.hpp"
 
@@ -27,12 +28,12 @@ struct RegisterOptions {
 };
 
 int run(const RegisterOptions& options) {
-  std::vector<eval::CloudInput> clouds;
-  for (const auto& arg : options.clouds) clouds.push_back(eval::parse_cloud_argument(arg));
-  std::optional<eval::Extrinsics> initial;
-  if (!options.init.empty()) initial = eval::read_extrinsics_yaml(options.init);
-  const eval::PipelineConfig config =
-      options.config.empty() ? eval::default_pipeline_config() : eval::load_pipeline_config(options.config);
+  std::vector<experiment::CloudInput> clouds;
+  for (const auto& arg : options.clouds) clouds.push_back(parse_cloud_argument(arg));
+  std::optional<experiment::Extrinsics> initial;
+  if (!options.init.empty()) initial = experiment::read_extrinsics_yaml(options.init);
+  const experiment::PipelineConfig config =
+      options.config.empty() ? experiment::default_pipeline_config() : experiment::load_pipeline_config(options.config);
   core::BaseMotion motion;
   if (!options.velocity_mps.empty()) {
     if (options.velocity_mps.size() != 3) {
@@ -43,10 +44,10 @@ int run(const RegisterOptions& options) {
   if (!motion.velocity_mps.allFinite()) throw core::ConfigError("--velocity-mps", 0, "", "expected finite numbers");
   if (!std::isfinite(options.yaw_rate_deg_s)) throw core::ConfigError("--yaw-rate-deg-s", 0, "", "expected a finite number");
   motion.yaw_rate_radps = core::deg_to_rad(options.yaw_rate_deg_s);
-  const eval::CloudRegistrationOutcome outcome =
-      eval::register_clouds(clouds, initial, options.init, config, {}, motion);
-  eval::write_cloud_outputs(outcome, options.out);
-  std::cout << eval::cloud_table(outcome);
+  const experiment::CloudRegistrationOutcome outcome =
+      experiment::register_clouds(clouds, initial, options.init, config, {}, motion);
+  experiment::write_cloud_outputs(outcome, options.out);
+  std::cout << experiment::cloud_table(outcome);
   std::cout << "\nwrote " << options.out << "/extrinsics_est.yaml (+ .urdf, _static_tf.txt), " << options.out
             << "/merged.ply, " << options.out << "/report.json\n";
   return kExitOk;

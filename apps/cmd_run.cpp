@@ -6,9 +6,9 @@
 #include <string>
 
 #include "command.hpp"
-#include "granary/eval/experiment.hpp"
-#include "granary/eval/experiment_runner.hpp"
-#include "granary/eval/report.hpp"
+#include "granary/experiment/experiment.hpp"
+#include "granary/experiment/experiment_runner.hpp"
+#include "granary/experiment/report.hpp"
 
 namespace granary::apps {
 namespace {
@@ -20,16 +20,16 @@ struct RunOptions {
 };
 
 int run(const RunOptions& options) {
-  eval::ExperimentConfig config =
+  experiment::ExperimentConfig config =
       options.experiment.empty()
-          ? eval::parse_experiment(eval::default_experiment_yaml(), "<built-in default>")
-          : eval::load_experiment(options.experiment);
+          ? experiment::parse_experiment(experiment::default_experiment_yaml(), "<built-in default>")
+          : experiment::load_experiment(options.experiment);
   if (options.seed) config.seed = *options.seed;
   std::cerr << "granary: running '" << config.name << "' (" << config.source << "), seed " << config.seed << "\n";
-  const eval::ExperimentOutcome outcome = eval::run_experiment(config);
+  const experiment::ExperimentOutcome outcome = experiment::run_experiment(config);
   for (const auto& w : outcome.scene_warnings) std::cerr << "granary: warning: " << w << "\n";
-  eval::write_outputs(outcome, options.out);
-  std::cout << eval::paper_table(outcome);
+  experiment::write_outputs(outcome, options.out);
+  std::cout << experiment::paper_table(outcome);
   for (const auto& w : outcome.warnings) std::cout << "warning: " << w << "\n";
   std::cout << "\nwrote " << options.out << "/report.json, " << options.out << "/report.md, " << options.out
             << "/top_view_{before,after}.png, " << options.out << "/extrinsics_{gt,init,est}.yaml, " << options.out

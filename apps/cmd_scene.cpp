@@ -7,7 +7,7 @@
 
 #include "command.hpp"
 #include "granary/core/config_error.hpp"
-#include "granary/eval/scene_yaml.hpp"
+#include "granary/scenes/scene_yaml.hpp"
 #include "granary/scenes/mesh_file.hpp"
 #include "granary/scenes/scene_spec.hpp"
 #include "granary/sim/render.hpp"
@@ -27,14 +27,14 @@ struct SceneOptions {
 };
 
 scenes::SceneSpec spec_of(const SceneOptions& o) {
-  scenes::SceneSpec spec = eval::scene_spec_from_argument(o.scene);
+  scenes::SceneSpec spec = scenes::scene_spec_from_argument(o.scene);
   const bool mesh = spec.kind == scenes::SceneSpec::Kind::kMeshFile;
   if (!mesh && (!o.labels.empty() || o.unit != "m" || o.up_axis != "z")) {
     throw core::ConfigError(o.scene, 0, "", "expected --labels, --unit and --up-axis only with a mesh file");
   }
   if (mesh) {
     spec.mesh.labels_path = o.labels;
-    spec.mesh.unit_scale_m = eval::metres_per_unit(o.unit);
+    spec.mesh.unit_scale_m = scenes::metres_per_unit(o.unit);
     if (spec.mesh.unit_scale_m == 0.0) {
       throw core::ConfigError("--unit", 0, "", "expected one of m, dm, cm, mm, in, ft, got '" + o.unit + "'");
     }

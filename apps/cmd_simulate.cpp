@@ -10,8 +10,8 @@
 
 #include "command.hpp"
 #include "granary/core/cloud_file.hpp"
-#include "granary/eval/experiment.hpp"
-#include "granary/eval/report.hpp"
+#include "granary/experiment/experiment.hpp"
+#include "granary/experiment/report.hpp"
 #include "granary/scenes/scene_spec.hpp"
 #include "granary/sim/embree_scene.hpp"
 #include "granary/sim/lidar_simulator.hpp"
@@ -28,7 +28,7 @@ struct SimulateOptions {
 
 int simulate(const SimulateOptions& options) {
   namespace fs = std::filesystem;
-  eval::ExperimentConfig config = eval::load_experiment(options.experiment);
+  experiment::ExperimentConfig config = experiment::load_experiment(options.experiment);
   if (options.seed) config.seed = *options.seed;
   std::cerr << "granary: simulating '" << config.name << "' (" << config.source << "), seed " << config.seed << "\n";
 
@@ -36,21 +36,21 @@ int simulate(const SimulateOptions& options) {
   std::vector<std::string> warnings;
   const scenes::Scene scene = scenes::build_scene(config.scene, &warnings);
   for (const auto& w : warnings) std::cerr << "granary: warning: " << w << "\n";
-  const std::vector<eval::SimulatedSensor> sensors = eval::simulate_sensors(config, scene);
+  const std::vector<experiment::SimulatedSensor> sensors = experiment::simulate_sensors(config, scene);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   fs::create_directories(fs::path(options.out) / "clouds");
-  eval::Extrinsics gt;
-  eval::Extrinsics init;
+  experiment::Extrinsics gt;
+  experiment::Extrinsics init;
   for (const auto& s : sensors) {
     core::write_scan_pcd((fs::path(options.out) / "clouds" / (s.mount.name + ".pcd")).string(), s.scan);
     std::cout << s.mount.name << ": " << s.scan.size() << " points\n";
     gt.sensors.push_back({s.mount.name, s.mount.T_base_sensor});
     init.sensors.push_back({s.mount.name, s.T_base_sensor_init});
   }
-  eval::write_extrinsics_yaml((fs::path(options.out) / "extrinsics_gt.yaml").string(), gt,
+  experiment::write_extrinsics_yaml((fs::path(options.out) / "extrinsics_gt.yaml").string(), gt,
                               "granary: true T_base_sensor of the simulated rig");
-  eval::write_extrinsics_yaml((fs::path(options.out) / "extrinsics_init.yaml").string(), init,
+  experiment::write_extrinsics_yaml((fs::path(options.out) / "extrinsics_init.yaml").string(), init,
                               "granary: initial T_base_sensor (truth perturbed: the mechanical measurement)");
   std::cout << "simulated in " << ms << " ms; wrote " << options.out << "/clouds/*.pcd, " << options.out
             << "/extrinsics_{gt,init}.yaml\n";

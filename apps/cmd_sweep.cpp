@@ -10,9 +10,9 @@
 
 #include "command.hpp"
 #include "granary/core/config_error.hpp"
-#include "granary/eval/results_store.hpp"
-#include "granary/eval/sweep.hpp"
-#include "granary/eval/sweep_summary.hpp"
+#include "granary/studies/results_store.hpp"
+#include "granary/studies/sweep.hpp"
+#include "granary/studies/sweep_summary.hpp"
 
 namespace granary::apps {
 namespace {
@@ -29,7 +29,7 @@ struct SweepArgs {
 };
 
 int run_sweep(const SweepArgs& a) {
-  eval::SweepOptions options;
+  studies::SweepOptions options;
   options.jobs = a.jobs;
   options.resume = a.resume;
   options.quiet = a.quiet;
@@ -44,10 +44,10 @@ int run_sweep(const SweepArgs& a) {
   } catch (const std::exception&) {
     throw core::ConfigError("--shard", 0, "", "expected I/N, got '" + a.shard + "'");
   }
-  const eval::SweepSpec spec = eval::load_sweep_spec(a.spec);
+  const studies::SweepSpec spec = studies::load_sweep_spec(a.spec);
   // A registration that fails is a stored result; PCL's own complaints would bury the progress.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  const eval::SweepRunSummary s = eval::run_sweep(spec, a.out, options);
+  const studies::SweepRunSummary s = studies::run_sweep(spec, a.out, options);
   std::cout << "granary: sweep '" << spec.name << "' shard " << a.shard << ": " << s.finished << " trials run, "
             << s.skipped << " already stored, " << s.failed << " ended with an error; " << a.out << "/results.sqlite\n";
   return kExitOk;
@@ -65,7 +65,7 @@ int run_merge(const MergeArgs& a) {
     }
   }
   fs::create_directories(a.out);
-  eval::ResultsStore store((fs::path(a.out) / "results.sqlite").string(), true);
+  studies::ResultsStore store((fs::path(a.out) / "results.sqlite").string(), true);
   std::size_t added = 0;
   for (const auto& d : a.dirs) added += store.merge_from((fs::path(d) / "results.sqlite").string());
   std::cout << "granary: merged " << a.dirs.size() << " stores into " << a.out << "/results.sqlite: " << added
@@ -80,13 +80,13 @@ struct SummarizeArgs {
 };
 
 int run_summarize(const SummarizeArgs& a) {
-  eval::SuccessCriterion success{a.max_rotation_deg, a.max_translation_m};
-  const eval::SweepSummary s = eval::summarize_sweep(a.dir, success);
-  std::cout << eval::summary_table(s);
+  studies::SuccessCriterion success{a.max_rotation_deg, a.max_translation_m};
+  const studies::SweepSummary s = studies::summarize_sweep(a.dir, success);
+  std::cout << studies::summary_table(s);
   const fs::path d(a.dir);
-  std::ofstream(d / "summary.csv") << eval::summary_csv(s);
-  const std::vector<std::string> images = eval::plot_summary(s, a.dir);
-  std::ofstream(d / "summary.md") << eval::summary_markdown(s, images);
+  std::ofstream(d / "summary.csv") << studies::summary_csv(s);
+  const std::vector<std::string> images = studies::plot_summary(s, a.dir);
+  std::ofstream(d / "summary.md") << studies::summary_markdown(s, images);
   std::cout << "\nwrote " << (d / "summary.csv").string() << ", " << (d / "summary.md").string();
   for (const auto& i : images) std::cout << ", " << (d / i).string();
   std::cout << "\n";

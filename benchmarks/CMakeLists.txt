@@ -2,7 +2,7 @@ find_package(benchmark REQUIRED)
 
 function(granary_benchmark name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE granary_eval benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE granary_studies benchmark::benchmark)
   granary_target_options(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
   # A smoke run keeps the benchmarks building and running; it asserts nothing about time.

@@ -2,18 +2,18 @@
 // downsampling), the figure the paper's time column reports.
 #include <benchmark/benchmark.h>
 
-#include "granary/eval/experiment.hpp"
-#include "granary/eval/experiment_runner.hpp"
+#include "granary/experiment/experiment.hpp"
+#include "granary/experiment/experiment_runner.hpp"
 
 namespace {
 
 using namespace granary;
 
-const eval::ExperimentOutcome& outcome() {
-  static const eval::ExperimentOutcome o = [] {
-    eval::ExperimentConfig c = eval::default_experiment();
+const experiment::ExperimentOutcome& outcome() {
+  static const experiment::ExperimentOutcome o = [] {
+    experiment::ExperimentConfig c = experiment::default_experiment();
     c.pipeline.methods = {registration::Method::kGicp};
-    return eval::run_experiment(c);
+    return experiment::run_experiment(c);
   }();
   return o;
 }

@@ -2,7 +2,7 @@
 // 60 x 30 m hall with every kind of equipment: the issue asks for well under a second.
 #include <benchmark/benchmark.h>
 
-#include "granary/eval/scene_yaml.hpp"
+#include "granary/scenes/scene_yaml.hpp"
 #include "granary/scenes/scene_spec.hpp"
 #include "granary/sim/embree_scene.hpp"
 
@@ -11,7 +11,7 @@ namespace {
 using namespace granary;
 
 void BM_BuildScene(benchmark::State& state, const std::string& preset) {
-  const scenes::SceneSpec spec = eval::preset_scene(preset);
+  const scenes::SceneSpec spec = scenes::preset_scene(preset);
   std::size_t faces = 0;
   for (auto _ : state) {
     const scenes::Scene scene = scenes::build_scene(spec);
@@ -22,7 +22,7 @@ void BM_BuildScene(benchmark::State& state, const std::string& preset) {
 }
 
 void BM_BuildSceneAndBvh(benchmark::State& state, const std::string& preset) {
-  const scenes::SceneSpec spec = eval::preset_scene(preset);
+  const scenes::SceneSpec spec = scenes::preset_scene(preset);
   for (auto _ : state) {
     const scenes::Scene scene = scenes::build_scene(spec);
     const sim::RayCaster caster(scene);
@@ -32,7 +32,7 @@ void BM_BuildSceneAndBvh(benchmark::State& state, const std::string& preset) {
 
 // The issue's case: 60 x 30 m, equipment of the default preset, trusses and purlins.
 void BM_BuildHall60x30WithEquipment(benchmark::State& state) {
-  scenes::SceneSpec spec = eval::preset_scene("warehouse-equipment");
+  scenes::SceneSpec spec = scenes::preset_scene("warehouse-equipment");
   spec.warehouse.length_m = 60.0;
   spec.warehouse.width_m = 30.0;
   for (auto _ : state) {

@@ -7,7 +7,7 @@
 
 #include <limits>
 
-#include "granary/eval/experiment.hpp"
+#include "granary/experiment/experiment.hpp"
 #include "granary/scenes/scene_spec.hpp"
 #include "granary/sim/embree_scene.hpp"
 #include "granary/sim/lidar_catalogue.hpp"
@@ -18,14 +18,14 @@ namespace {
 using namespace granary;
 
 // The scene every sensor is benchmarked in: the default experiment's, `warehouse-equipment`.
-scenes::Scene benchmark_scene() { return scenes::build_scene(eval::default_experiment().scene); }
+scenes::Scene benchmark_scene() { return scenes::build_scene(experiment::default_experiment().scene); }
 
 struct Fixture {
   scenes::Scene scene = benchmark_scene();
   sim::RayCaster caster{scene};
   // The default rig's top mount, in the default robot pose.
   Eigen::Isometry3d T_world_sensor =
-      eval::default_experiment().T_world_base * sim::default_rig().sensor("top").T_base_sensor;
+      experiment::default_experiment().T_world_base * sim::default_rig().sensor("top").T_base_sensor;
 };
 
 Fixture& fixture() {

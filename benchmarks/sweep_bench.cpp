@@ -4,19 +4,19 @@
 
 #include <filesystem>
 
-#include "granary/eval/sweep.hpp"
+#include "granary/studies/sweep.hpp"
 
 namespace {
 
 using namespace granary;
 
 void BM_VoxelStudy(benchmark::State& state) {
-  const eval::SweepSpec spec = eval::parse_sweep_spec(
+  const studies::SweepSpec spec = studies::parse_sweep_spec(
       "name: voxel-bench\nexperiment: default\noverrides:\n  pipeline: {methods: [gicp]}\nseeds: 1\n"
       "grid:\n  pipeline.voxel_leaf_m: [0.1, 0.2, 0.3, 0.5]\n",
       "<sweep_bench>", ".");
   const std::size_t trials = spec.trials().size();
-  eval::SweepOptions options;
+  studies::SweepOptions options;
   options.jobs = static_cast<int>(state.range(0));
   options.quiet = true;
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "granary_sweep_bench";
@@ -24,7 +24,7 @@ void BM_VoxelStudy(benchmark::State& state) {
     state.PauseTiming();
     std::filesystem::remove_all(dir);
     state.ResumeTiming();
-    const auto s = eval::run_sweep(spec, dir.string(), options);
+    const auto s = studies::run_sweep(spec, dir.string(), options);
     benchmark::DoNotOptimize(s.finished);
   }
   std::filesystem::remove_all(dir);

@@ -17,6 +17,7 @@ add_library(granary_scenes
   src/silo.cpp
   src/mesh_file.cpp
   src/scene_spec.cpp
+  src/scene_yaml.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/presets.cpp)
 target_include_directories(granary_scenes PUBLIC include)
 target_link_libraries(granary_scenes PUBLIC granary_core Eigen3::Eigen OpenMeshCore)

@@ -1,8 +1,6 @@
-# The LiDAR catalogue is sim/catalogue/lidars.yaml itself, compiled in, so it works from any cwd.
-set(GRANARY_LIDAR_CATALOGUE ${CMAKE_CURRENT_SOURCE_DIR}/catalogue/lidars.yaml)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GRANARY_LIDAR_CATALOGUE})
-file(READ ${GRANARY_LIDAR_CATALOGUE} GRANARY_LIDAR_CATALOGUE_YAML)
-configure_file(src/lidar_catalogue_yaml.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/lidar_catalogue_yaml.cpp @ONLY)
+# The LiDAR catalogue is sim/catalogue/lidars.yaml itself, compiled in.
+granary_embed_text(src/lidar_catalogue_yaml.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/lidar_catalogue_yaml.cpp
+                   GRANARY_LIDAR_CATALOGUE_YAML ${CMAKE_CURRENT_SOURCE_DIR}/catalogue/lidars.yaml)
 
 add_library(granary_sim
   src/embree_scene.cpp

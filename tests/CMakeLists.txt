@@ -24,7 +24,8 @@ granary_test_binary(scenes_tests granary_scenes
   scenes/warehouse_test.cpp
   scenes/grain_surface_test.cpp
   scenes/silo_test.cpp
-  scenes/mesh_file_test.cpp)
+  scenes/mesh_file_test.cpp
+  scenes/scene_yaml_test.cpp)
 granary_test_binary(sim_tests granary_sim
   sim/embree_scene_test.cpp
   sim/lidar_model_test.cpp
@@ -39,24 +40,37 @@ granary_test_binary(registration_tests granary_registration
   registration/method_test.cpp
   registration/pipeline_test.cpp
   registration/topology_test.cpp)
-granary_test_binary(eval_tests granary_eval
-  eval/pose_error_test.cpp
-  eval/point_to_plane_test.cpp
-  eval/accuracy_bound_test.cpp
-  eval/planar_consistency_test.cpp
-  eval/map_quality_test.cpp
-  eval/report_test.cpp
-  eval/experiment_yaml_test.cpp
-  eval/extrinsics_test.cpp
-  eval/default_experiment_test.cpp
-  eval/scene_yaml_test.cpp
-  eval/preset_experiment_test.cpp
-  eval/method_ordering_test.cpp
-  eval/motion_experiment_test.cpp
-  eval/overlap_test.cpp)
-granary_test_binary(apps_tests granary_eval
+granary_test_binary(metrics_tests granary_metrics
+  metrics/pose_error_test.cpp
+  metrics/point_to_plane_test.cpp
+  metrics/accuracy_bound_test.cpp
+  metrics/planar_consistency_test.cpp
+  metrics/map_quality_test.cpp)
+granary_test_binary(experiment_tests granary_experiment
+  experiment/report_test.cpp
+  experiment/experiment_yaml_test.cpp
+  experiment/experiment_scene_test.cpp
+  experiment/extrinsics_test.cpp
+  experiment/default_experiment_test.cpp
+  experiment/preset_experiment_test.cpp
+  experiment/method_ordering_test.cpp
+  experiment/motion_experiment_test.cpp
+  experiment/overlap_test.cpp)
+granary_test_binary(apps_tests granary_studies
   apps/cli_test.cpp
   apps/cli_scene_test.cpp
   apps/register_cli_test.cpp
   apps/sweep_cli_test.cpp)
 add_dependencies(apps_tests granary)
+
+# The layering (docs/conventions.md#layers): no #include or link reaches a layer above, and the
+# check itself catches each kind of violation in a tree made for it.
+add_test(NAME layering_holds COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers)
+add_test(NAME layering_check_catches_violations
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layers_test.sh ${PROJECT_SOURCE_DIR}/scripts/check-layers)
+# Registration and the metrics run on real clouds: their test binaries, which link those layers
+# alone, must not load Embree.
+foreach(binary registration_tests metrics_tests)
+  add_test(NAME ${binary}_load_no_embree
+           COMMAND sh -c "ldd \"$<TARGET_FILE:${binary}>\" > \"$<TARGET_FILE:${binary}>.ldd\" && ! grep -i embree \"$<TARGET_FILE:${binary}>.ldd\"")
+endforeach()

@@ -158,8 +158,10 @@ StarResult register_star(const std::vector<SensorCloud>& sensors, const Pipeline
       reg.target_points = pair.target_base->size();
       reg.result = register_pair(m, *pair.source_base, *pair.target_base, Eigen::Isometry3d::Identity(),
                                  settings.registration);
-      // correction * T_base_source_init maps source points onto the target's base-frame cloud.
-      reg.T_target_source = target.T_base_sensor_init.inverse() * reg.result.T_target_source * source.T_base_sensor_init;
+      // The method ran on the pair's base-frame clouds: its transform maps source_base onto
+      // target_base, and through both initial extrinsics it is the sensor-frame pose.
+      reg.T_target_base_source_base = reg.result.T_target_source;
+      reg.T_target_source = target.T_base_sensor_init.inverse() * reg.T_target_base_source_base * source.T_base_sensor_init;
       reg.T_base_source = T_base_est[m].at(target.name) * reg.T_target_source;
       reg.T_reference_source = reference.T_base_sensor_init.inverse() * reg.T_base_source;
       T_base_est[m][source.name] = reg.T_base_source;

@@ -35,16 +35,8 @@ MethodOutput align_point_to_plane_icp(const Cloud::Ptr& source, const Cloud::Ptr
   const auto source_n = with_normals(source, s.normal_k);
   const auto target_n = with_normals(target, s.normal_k);
   Counted<pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal>> icp;
-  icp.setInputSource(source_n);
-  icp.setInputTarget(target_n);
-  icp.setMaxCorrespondenceDistance(s.max_correspondence_distance_m);
-  icp.setMaximumIterations(s.max_iterations);
-  icp.setTransformationEpsilon(s.transformation_epsilon);
-  icp.setEuclideanFitnessEpsilon(s.euclidean_fitness_epsilon);
   icp.setUseReciprocalCorrespondences(s.reciprocal_correspondences);
-  pcl::PointCloud<pcl::PointNormal> aligned;
-  icp.align(aligned, init);
-  return {icp.getFinalTransformation(), icp.iterations()};
+  return align_correspondences(icp, source_n, target_n, init, s);
 }
 
 }  // namespace granary::registration::detail

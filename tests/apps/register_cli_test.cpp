@@ -7,15 +7,15 @@
 
 #include "cli_fixture.hpp"
 #include "granary/core/cloud_file.hpp"
-#include "granary/eval/cloud_registration.hpp"
-#include "granary/eval/extrinsics.hpp"
+#include "granary/experiment/cloud_registration.hpp"
+#include "granary/experiment/extrinsics.hpp"
 #include "granary/core/pose.hpp"
 
 namespace {
 
 using namespace granary::testing;
-using granary::eval::Extrinsics;
-using granary::eval::read_extrinsics_yaml;
+using granary::experiment::Extrinsics;
+using granary::experiment::read_extrinsics_yaml;
 
 Eigen::Isometry3d relative(const Extrinsics& x, const std::string& target, const std::string& source) {
   return x.find(target)->T_base_sensor.inverse() * x.find(source)->T_base_sensor;
@@ -168,7 +168,7 @@ TEST_F(RegisterCliTest, BadInputIsOneLineAndExitTwo) {
   write("bad.yaml", "reference: nobody\n");
   r = granary("register" + clouds() + init + " --config " + (dir / "bad.yaml").string() + out);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("bad.yaml: reference: expected auto, by-density or one of the clouds' names"), std::string::npos)
+  EXPECT_NE(r.err.find("bad.yaml: reference: expected auto, by-density or one of the clouds (top, front"), std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir / "reg"));
 }

@@ -2,12 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "granary/scenes/mesh_file.hpp"
 #include "granary/scenes/silo.hpp"
 #include "granary/scenes/warehouse.hpp"
+#include "granary/scenes/scene_yaml.hpp"
 #include "granary/sim/embree_scene.hpp"
 #include "../temp_path.hpp"
 
@@ -16,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::array<std::uint8_t, 3> pixel(const Image& im, int x, int y) {
+std::array<std::uint8_t, 3> pixel(const core::RgbImage& im, int x, int y) {
   const std::size_t i = (static_cast<std::size_t>(y) * im.width_px + x) * 3;
   return {im.rgb[i], im.rgb[i + 1], im.rgb[i + 2]};
 }
@@ -31,12 +33,17 @@ bool is_shade_of(const std::array<std::uint8_t, 3>& rgb, scenes::SemanticClass c
   return f > 0.3 && f <= 1.0;
 }
 
-TEST(RenderTest, TopViewOfAHallLooksThroughTheRoofAtTheGrain) {
+// A hall with nothing standing in it, so that the middle of a view shows grain or wall.
+scenes::Scene empty_hall() {
   scenes::WarehouseParams p;
   p.boxes.clear();
   p.ducts.clear();
   p.column_spacing_m = 0;
-  const Image im = render_scene(scenes::make_warehouse(p), {View::kTop, 200, 100});
+  return scenes::make_warehouse(p);
+}
+
+TEST(RenderTest, TopViewOfAHallLooksThroughTheRoofAtTheGrain) {
+  const core::RgbImage im = render_scene(empty_hall(), {View::kTop, 200, 100});
   ASSERT_EQ(im.rgb.size(), 200u * 100u * 3u);
   EXPECT_TRUE(is_shade_of(pixel(im, 100, 50), scenes::SemanticClass::kGrain));
   EXPECT_TRUE(is_shade_of(pixel(im, 100, 30), scenes::SemanticClass::kGrain));
@@ -45,18 +52,14 @@ TEST(RenderTest, TopViewOfAHallLooksThroughTheRoofAtTheGrain) {
 }
 
 TEST(RenderTest, SideViewShowsTheFarWallThroughTheNearOne) {
-  scenes::WarehouseParams p;
-  p.boxes.clear();
-  p.ducts.clear();
-  p.column_spacing_m = 0;
-  const Image im = render_scene(scenes::make_warehouse(p), {View::kSide, 200, 100});
+  const core::RgbImage im = render_scene(empty_hall(), {View::kSide, 200, 100});
   EXPECT_TRUE(is_shade_of(pixel(im, 100, 50), scenes::SemanticClass::kWall));
 }
 
 TEST(RenderTest, SameSceneSameImage) {
   const scenes::Scene scene = scenes::make_silo({});
-  const Image a = render_scene(scene, {View::kIso, 120, 80});
-  const Image b = render_scene(scene, {View::kIso, 120, 80});
+  const core::RgbImage a = render_scene(scene, {View::kIso, 120, 80});
+  const core::RgbImage b = render_scene(scene, {View::kIso, 120, 80});
   EXPECT_EQ(a.rgb, b.rgb);
 }
 
@@ -107,6 +110,26 @@ TEST(RenderTest, RayCasterTakesARepairedUserMesh) {
   EXPECT_GT(hits, 100);
   EXPECT_NO_THROW(render_scene(m.scene, {View::kIso, 64, 64}));
 }
+
+class EveryPresetRenderTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryPresetRenderTest, RendersFromEveryView) {
+  const scenes::Scene scene = scenes::build_scene(scenes::preset_scene(GetParam()));
+  for (sim::View view : {sim::View::kTop, sim::View::kSide, sim::View::kIso}) {
+    const core::RgbImage im = sim::render_scene(scene, {view, 96, 60});
+    std::size_t drawn = 0;
+    for (std::size_t i = 0; i < im.rgb.size(); i += 3) drawn += im.rgb[i] != 236 || im.rgb[i + 1] != 238;
+    // The scene fills a good part of the frame (the long corridor seen from the side least).
+    EXPECT_GT(drawn, im.rgb.size() / 3 / 20) << sim::to_string(view);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, EveryPresetRenderTest, ::testing::ValuesIn(scenes::preset_names()),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
 
 }  // namespace
 }  // namespace granary::sim

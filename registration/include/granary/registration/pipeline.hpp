@@ -74,7 +74,10 @@ struct PairRegistration {
   std::string source;
   std::string target;
   Method method = Method::kGicp;
-  RegistrationResult result;  // result.T_target_source is the correction in the base frame
+  RegistrationResult result;  // the method's outcome on the pair's base-frame clouds
+  // The method's correction: maps PreparedPair::source_base (the source's cloud in the base frame
+  // through its initial extrinsic) onto target_base (result.T_target_source, named by its frames).
+  Eigen::Isometry3d T_target_base_source_base = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();  // sensor frames
   Eigen::Isometry3d T_base_source = Eigen::Isometry3d::Identity();    // estimate
   // The estimate relative to the reference: T_target_source when target is the reference,

@@ -36,7 +36,7 @@ Rig default_rig();
 // Per-axis Gaussian errors of a mechanical measurement, applied in the sensor frame:
 // T_init = T_gt * [Exp(omega), tau], omega ~ N(0, sigma_r^2 I), tau ~ N(0, sigma_t^2 I).
 struct PerturbationSettings {
-  double rotation_sigma_rad = 2.0 * core::kPi / 180.0;  // the 2 deg
+  double rotation_sigma_rad = 2.0 * core::kPi / 180.0;  // 2 deg, the default experiment's
   double translation_sigma_m = 0.05;
 };
 

@@ -1,0 +1,62 @@
+// The pipeline on a user's own scans, without truth: load the clouds, register them from the
+// coarse extrinsics (or from identity for two clouds already roughly aligned), and report what
+// can be measured without truth.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "granary/metrics/cloud_evaluation.hpp"
+#include "granary/experiment/extrinsics.hpp"
+#include "granary/experiment/pipeline_config.hpp"
+#include "granary/metrics/point_to_plane.hpp"
+#include "granary/registration/pipeline.hpp"
+#include "granary/core/lidar_point.hpp"
+#include "granary/core/motion.hpp"
+
+namespace granary::experiment {
+
+// One cloud to register: the sensor (and frame) it belongs to and its PCD or PLY file.
+struct CloudInput {
+  std::string name;
+  std::string path;
+};
+
+struct CloudRegistrationOutcome {
+  std::vector<registration::SensorCloud> sensors;  // as loaded, with their initial extrinsics
+  Extrinsics initial;
+  PipelineConfig config;
+  registration::StarResult star;
+  std::vector<metrics::SymmetricPointToPlaneError> point_to_plane;  // one per star.registrations entry
+  Extrinsics estimated;                            // by the primary method
+  // The truth-free metrics of the estimate: RANSAC planar consistency and map quality.
+  metrics::CloudEvaluationSettings evaluation_settings;
+  metrics::CloudEvaluation evaluation;
+  core::BaseMotion motion;  // the robot's twist during the scans, removed before registering
+
+  const registration::SensorCloud& sensor(const std::string& name) const;
+};
+
+// Without `initial`, exactly two clouds, both starting at identity (the first one's frame is the
+// base). Throws ConfigError for input that names no cloud, a sensor missing from the extrinsics,
+// a duplicate name; PipelineError for clouds that cannot be registered. With a moving `motion`,
+// every scan is first deskewed into its sensor's frame at its start (the clouds need per-point
+// time, load_timed_scan), through its initial extrinsic.
+CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, const std::optional<Extrinsics>& initial,
+                                         const std::string& initial_source, const PipelineConfig& config,
+                                         const metrics::PointToPlaneSettings& evaluation = {},
+                                         const core::BaseMotion& motion = {});
+
+nlohmann::json cloud_report_json(const CloudRegistrationOutcome& outcome);
+
+// Methods as rows, per pair: point-to-plane error, time, inlier RMSE and inlier ratio.
+std::string cloud_table(const CloudRegistrationOutcome& outcome);
+
+// Writes report.json, report.md (the truth-free metrics), extrinsics_est.yaml (+ .urdf joints
+// and tf2 commands) and merged.ply (every cloud in the base frame by the primary method's
+// estimate, coloured per sensor) into `dir`.
+void write_cloud_outputs(const CloudRegistrationOutcome& outcome, const std::string& dir);
+
+}  // namespace granary::experiment

@@ -1,0 +1,162 @@
+#include "granary/experiment/extrinsics.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "granary/core/config_error.hpp"
+#include "granary/core/pose.hpp"
+#include "granary/core/config_reader.hpp"
+
+namespace granary::experiment {
+namespace {
+
+// Enough digits that a write-read round trip is exact to well below a micrometre.
+std::string number(double v) {
+  if (v == 0.0) v = 0.0;  // no "-0"
+  char text[40];
+  std::snprintf(text, sizeof text, "%.12g", v);
+  return text;
+}
+
+}  // namespace
+
+const NamedExtrinsic* Extrinsics::find(const std::string& sensor) const {
+  for (const auto& e : sensors) {
+    if (e.sensor == sensor) return &e;
+  }
+  return nullptr;
+}
+
+void write_extrinsics_yaml(const std::string& path, const Extrinsics& extrinsics, const std::string& comment) {
+  YAML::Emitter y;
+  y.SetDoublePrecision(15);
+  y << YAML::Comment(comment) << YAML::Newline;
+  y << YAML::BeginMap;
+  y << YAML::Key << "base_frame" << YAML::Value << extrinsics.base_frame;
+  y << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
+  for (const auto& e : extrinsics.sensors) {
+    const Eigen::Quaterniond q(e.T_base_sensor.linear());
+    const Eigen::Vector3d t = e.T_base_sensor.translation();
+    const Eigen::Vector3d rpy = core::rpy_of(e.T_base_sensor.linear()) * (180.0 / core::kPi);
+    y << YAML::Key << e.sensor << YAML::Value << YAML::BeginMap;
+    y << YAML::Key << "parent_frame" << YAML::Value << extrinsics.base_frame;
+    y << YAML::Key << "child_frame" << YAML::Value << e.sensor;
+    y << YAML::Key << "xyz_m" << YAML::Value << YAML::Flow << std::vector<double>{t.x(), t.y(), t.z()};
+    y << YAML::Key << "quaternion_xyzw" << YAML::Value << YAML::Flow
+      << std::vector<double>{q.x(), q.y(), q.z(), q.w()};
+    y << YAML::Key << "rpy_deg" << YAML::Value << YAML::Flow << std::vector<double>{rpy.x(), rpy.y(), rpy.z()};
+    y << YAML::EndMap;
+  }
+  y << YAML::EndMap << YAML::EndMap;
+  std::ofstream out(path);
+  out << y.c_str() << "\n";
+  if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+Extrinsics parse_extrinsics_yaml(const std::string& yaml_text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw core::ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
+  }
+  if (!root || !root.IsMap()) throw core::ConfigError(source, 0, "", "expected a map with base_frame and sensors");
+  Extrinsics x;
+  try {
+    core::MapReader top(source, root, "");
+    x.base_frame = top.text("base_frame", x.base_frame);
+    if (!top.has("sensors")) top.fail("sensors", "expected a map of sensor name -> extrinsic");
+    core::MapReader sensors = core::child_map(top, "sensors");
+    const YAML::Node list = top.node("sensors");
+    for (const auto& kv : list) {
+      const std::string name = kv.first.Scalar();
+      core::MapReader s = core::child_map(sensors, name);
+      NamedExtrinsic e;
+      e.sensor = s.text("child_frame", name);
+      if (e.sensor != name) s.fail("child_frame", "expected the sensor's name '" + name + "', got '" + e.sensor + "'");
+      const std::string parent = s.text("parent_frame", x.base_frame);
+      if (parent != x.base_frame) {
+        s.fail("parent_frame", "expected the base frame '" + x.base_frame + "', got '" + parent + "'");
+      }
+      if (!s.has("xyz_m")) s.fail("xyz_m", "expected [x, y, z] in metres");
+      const Eigen::Vector3d t = s.vec3("xyz_m", Eigen::Vector3d::Zero());
+      const bool has_q = s.has("quaternion_xyzw");
+      const bool has_rpy = s.has("rpy_deg");
+      if (!has_q && !has_rpy) s.fail("quaternion_xyzw", "expected quaternion_xyzw [x, y, z, w] or rpy_deg");
+      Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+      if (has_q) {
+        const YAML::Node qn = s.node("quaternion_xyzw");
+        if (!qn.IsSequence() || qn.size() != 4) s.fail("quaternion_xyzw", "expected four numbers [x, y, z, w]");
+        double c[4];
+        for (int i = 0; i < 4; ++i) {
+          try {
+            c[i] = qn[i].as<double>();
+          } catch (const YAML::Exception&) {
+            s.fail("quaternion_xyzw", "expected four numbers [x, y, z, w]");
+          }
+        }
+        const Eigen::Quaterniond q(c[3], c[0], c[1], c[2]);
+        if (!(std::abs(q.norm() - 1.0) < 1e-3)) {
+          s.fail("quaternion_xyzw", "expected a unit quaternion, got norm " + number(q.norm()));
+        }
+        R = q.normalized().toRotationMatrix();
+      }
+      if (has_rpy) {
+        const Eigen::Vector3d rpy_deg = s.vec3("rpy_deg", Eigen::Vector3d::Zero());
+        const Eigen::Matrix3d R_rpy = core::make_pose(Eigen::Vector3d::Zero(), rpy_deg * (core::kPi / 180.0)).linear();
+        if (has_q && core::rotation_angle(R.transpose() * R_rpy) > 0.01 * core::kPi / 180.0) {
+          s.fail("rpy_deg", "expected the same rotation as quaternion_xyzw (edit one and delete the other)");
+        }
+        if (!has_q) R = R_rpy;
+      }
+      s.reject_unknown();
+      e.T_base_sensor.linear() = R;
+      e.T_base_sensor.translation() = t;
+      x.sensors.push_back(e);
+    }
+    top.reject_unknown();
+  } catch (const YAML::Exception& e) {
+    throw core::ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
+  }
+  if (x.sensors.empty()) throw core::ConfigError(source, 0, "sensors", "expected at least one sensor");
+  return x;
+}
+
+Extrinsics read_extrinsics_yaml(const std::string& path) {
+  return parse_extrinsics_yaml(core::read_text_file(path, "extrinsics file"), path);
+}
+
+std::string urdf_joints(const Extrinsics& x) {
+  std::ostringstream out;
+  for (const auto& e : x.sensors) {
+    const Eigen::Vector3d t = e.T_base_sensor.translation();
+    const Eigen::Vector3d rpy = core::rpy_of(e.T_base_sensor.linear());
+    out << "<joint name=\"" << e.sensor << "_joint\" type=\"fixed\">\n"
+        << "  <parent link=\"" << x.base_frame << "\"/>\n"
+        << "  <child link=\"" << e.sensor << "\"/>\n"
+        << "  <origin xyz=\"" << number(t.x()) << " " << number(t.y()) << " " << number(t.z()) << "\" rpy=\""
+        << number(rpy.x()) << " " << number(rpy.y()) << " " << number(rpy.z()) << "\"/>\n"
+        << "</joint>\n";
+  }
+  return out.str();
+}
+
+std::string static_transform_commands(const Extrinsics& x) {
+  std::ostringstream out;
+  for (const auto& e : x.sensors) {
+    const Eigen::Vector3d t = e.T_base_sensor.translation();
+    const Eigen::Quaterniond q(e.T_base_sensor.linear());
+    out << "ros2 run tf2_ros static_transform_publisher --x " << number(t.x()) << " --y " << number(t.y())
+        << " --z " << number(t.z()) << " --qx " << number(q.x()) << " --qy " << number(q.y()) << " --qz "
+        << number(q.z()) << " --qw " << number(q.w()) << " --frame-id " << x.base_frame << " --child-frame-id "
+        << e.sensor << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace granary::experiment

@@ -1,0 +1,71 @@
+// The results of a study in SQLite (WAL mode): one row per finished trial with its parameters
+// and its whole report, and one row per trial, sensor and method with the headline metrics.
+// A trial is committed in one transaction, so a killed sweep leaves whole trials only.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+
+namespace granary::studies {
+
+struct StoredResult {
+  std::string trial;
+  int cell = 0;
+  std::uint64_t seed = 0;
+  std::string sensor;
+  std::string target;
+  std::string pair_kind;
+  std::string method;
+  bool converged = false;
+  double rotation_error_deg = 0.0;  // NaN when not finite
+  double translation_error_m = 0.0;
+  double point_to_plane_error_m = 0.0;
+  double time_ms = 0.0;
+};
+
+struct StoredTrial {
+  std::string trial;
+  int cell = 0;
+  std::uint64_t seed = 0;
+  std::string params;  // JSON object: swept field -> value
+  std::string status;  // "ok" or "error"
+  std::string error;
+  double wall_ms = 0.0;
+};
+
+class ResultsStore {
+ public:
+  // Opens (creating when `create`) DIR/results.sqlite. Throws ConfigError naming the file.
+  ResultsStore(const std::string& path, bool create);
+  ~ResultsStore();
+  ResultsStore(const ResultsStore&) = delete;
+  ResultsStore& operator=(const ResultsStore&) = delete;
+
+  const std::string& path() const { return path_; }
+  std::string meta(const std::string& key) const;  // "" when absent
+  void set_meta(const std::string& key, const std::string& value);
+
+  std::set<std::string> trial_keys() const;
+  std::size_t trial_count() const;
+  // Thread-safe; one transaction per trial. A trial already stored is left as it is.
+  void add_trial(const StoredTrial& trial, const nlohmann::json& report);
+
+  std::vector<StoredTrial> trials() const;
+  std::vector<StoredResult> results() const;
+  // Copies the trials (and their results) of another store that this one lacks.
+  std::size_t merge_from(const std::string& other_path);
+
+ private:
+  void exec(const std::string& sql) const;
+  std::string path_;
+  sqlite3* db_ = nullptr;
+  mutable std::mutex mutex_;
+};
+
+}  // namespace granary::studies

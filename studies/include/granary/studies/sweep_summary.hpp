@@ -1,0 +1,55 @@
+// What a study found: per cell, sensor and method the median, p90 and max of the pose errors, the
+// success rate and the median time, as a table, CSV, Markdown and gnuplot PNGs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "granary/studies/results_store.hpp"
+
+namespace granary::studies {
+
+struct SuccessCriterion {
+  double max_rotation_deg = 1.0;  // a trial succeeds when converged and below both
+  double max_translation_m = 0.05;
+};
+
+struct CellSummary {
+  int cell = 0;
+  std::string params;  // JSON of the swept fields
+  std::string sensor;
+  std::string method;
+  std::size_t trials = 0;
+  double rotation_median_deg = 0.0, rotation_p90_deg = 0.0, rotation_max_deg = 0.0;
+  double translation_median_m = 0.0, translation_p90_m = 0.0, translation_max_m = 0.0;
+  double point_to_plane_median_m = 0.0;
+  double success_rate = 0.0;
+  double time_median_ms = 0.0;
+};
+
+struct SweepSummary {
+  std::string name;
+  std::size_t trials_total = 0;     // of the spec
+  std::size_t trials_finished = 0;  // in the store
+  std::size_t trials_failed = 0;    // stored with an error
+  std::vector<std::string> swept_fields;
+  std::vector<CellSummary> rows;
+  bool partial() const { return trials_finished < trials_total; }
+};
+
+// Throws ConfigError when DIR holds no store or the store no finished trial.
+SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& success = {});
+
+std::string summary_table(const SweepSummary& s);
+std::string summary_csv(const SweepSummary& s);
+std::string summary_markdown(const SweepSummary& s, const std::vector<std::string>& images);
+
+// One PNG per swept numeric field and sensor: median rotation error and success rate vs the
+// field, one line per method. Returns the files written ("" entries skipped); none when gnuplot
+// is missing or nothing numeric was swept.
+std::vector<std::string> plot_summary(const SweepSummary& s, const std::string& dir);
+
+// p-quantile (0..1) by linear interpolation; NaN for no values.
+double quantile(std::vector<double> values, double p);
+
+}  // namespace granary::studies

@@ -1,0 +1,139 @@
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+
+#include "granary/core/config_error.hpp"
+#include "granary/experiment/experiment_runner.hpp"
+#include "granary/experiment/report.hpp"
+#include "granary/studies/results_store.hpp"
+#include "granary/studies/sweep.hpp"
+#include "granary/registration/pipeline.hpp"
+
+namespace granary::studies {
+namespace {
+
+std::string params_json(const SweepCell& cell) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [field, value] : cell.values) {
+    YAML::Emitter e;
+    e << YAML::Flow << value;
+    // Numbers stay numbers, so that summaries can sort and plot them.
+    try {
+      j[field] = value.IsScalar() ? nlohmann::json(value.as<double>()) : nlohmann::json(e.c_str());
+    } catch (const YAML::Exception&) {
+      j[field] = e.c_str();
+    }
+  }
+  return j.dump();
+}
+
+// A one-line progress bar on a terminal: done / total, rate, ETA.
+class Progress {
+ public:
+  Progress(std::size_t total, bool enabled) : total_(total), enabled_(enabled && isatty(STDERR_FILENO)) {}
+  void tick() {
+    const std::size_t done = ++done_;
+    if (!enabled_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double rate = s > 0 ? double(done) / s : 0.0;
+    const double eta = rate > 0 ? double(total_ - done) / rate : 0.0;
+    const int width = 30;
+    const int filled = total_ ? static_cast<int>(width * done / total_) : width;
+    std::fprintf(stderr, "\r[%s%s] %zu/%zu trials, %.2f trials/s, ETA %.0f s ", std::string(filled, '#').c_str(),
+                 std::string(width - filled, ' ').c_str(), done, total_, rate, eta);
+    if (done == total_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  std::size_t total_;
+  bool enabled_;
+  std::atomic<std::size_t> done_{0};
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+SweepRunSummary run_sweep(const SweepSpec& spec, const std::string& dir, const SweepOptions& options) {
+  if (options.jobs < 1) throw core::ConfigError("--jobs", 0, "", "expected at least 1");
+  if (options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count) {
+    throw core::ConfigError("--shard", 0, "", "expected I/N with 1 <= I <= N");
+  }
+  const std::vector<SweepTrial> all = spec.trials();
+  std::vector<const SweepTrial*> mine;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (static_cast<int>(i % options.shard_count) == options.shard_index - 1) mine.push_back(&all[i]);
+  }
+
+  namespace fs = std::filesystem;
+  const fs::path db_path = fs::path(dir) / "results.sqlite";
+  const bool existed = fs::exists(db_path);
+  if (existed && !options.resume) {
+    throw core::ConfigError(db_path.string(), 0, "", "a results store is already here (pass --resume to complete it, or another --out)");
+  }
+  fs::create_directories(dir);
+  ResultsStore store(db_path.string(), true);
+  const std::string fingerprint = spec.fingerprint();
+  const std::string stored = store.meta("fingerprint");
+  if (!stored.empty() && stored != fingerprint) {
+    throw core::ConfigError(db_path.string(), 0, "", "was made by another sweep spec (its trials differ from " + spec.source + "'s)");
+  }
+  store.set_meta("fingerprint", fingerprint);
+  store.set_meta("name", spec.name);
+  store.set_meta("spec", spec.source);
+  store.set_meta("trials_total", std::to_string(all.size()));
+  nlohmann::json cells = nlohmann::json::array();
+  for (const auto& c : spec.cells) cells.push_back(c.label());
+  store.set_meta("cells", cells.dump());
+  nlohmann::json fields = spec.swept_fields;
+  store.set_meta("swept_fields", fields.dump());
+
+  const std::set<std::string> done = store.trial_keys();
+  std::vector<const SweepTrial*> pending;
+  for (const SweepTrial* t : mine) {
+    if (!done.count(t->key)) pending.push_back(t);
+  }
+  SweepRunSummary summary;
+  summary.total = mine.size();
+  summary.skipped = mine.size() - pending.size();
+  std::atomic<std::size_t> failed{0};
+  Progress progress(pending.size(), !options.quiet);
+
+  tbb::task_arena arena(options.jobs);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, pending.size(), [&](std::size_t i) {
+      const SweepTrial& t = *pending[i];
+      StoredTrial row;
+      row.trial = t.key;
+      row.cell = t.cell;
+      row.seed = t.seed;
+      row.params = params_json(spec.cells[static_cast<std::size_t>(t.cell)]);
+      nlohmann::json report;
+      const auto start = std::chrono::steady_clock::now();
+      try {
+        report = report_json(run_experiment(t.config));
+        row.status = "ok";
+      } catch (const std::exception& e) {  // bad geometry for this cell: a result, not the end of the sweep
+        row.status = "error";
+        row.error = e.what();
+        ++failed;
+      }
+      row.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      store.add_trial(row, report);
+      progress.tick();
+    }, tbb::simple_partitioner());
+  });
+  summary.finished = pending.size();
+  summary.failed = failed;
+  return summary;
+}
+
+}  // namespace granary::studies

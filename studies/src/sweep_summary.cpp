@@ -1,0 +1,207 @@
+#include "granary/studies/sweep_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "granary/core/config_error.hpp"
+
+namespace granary::studies {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string num(double v, int precision) {
+  if (!std::isfinite(v)) return "n/a";
+  char text[40];
+  std::snprintf(text, sizeof text, "%.*f", precision, v);
+  return text;
+}
+
+std::string params_text(const std::string& params) {
+  const auto j = nlohmann::json::parse(params, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || j.empty()) return "(base)";
+  std::string out;
+  for (const auto& [k, v] : j.items()) out += (out.empty() ? "" : " ") + k + "=" + (v.is_string() ? v.get<std::string>() : v.dump());
+  return out;
+}
+
+}  // namespace
+
+double quantile(std::vector<double> v, double p) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const double pos = p * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const auto hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& success) {
+  const fs::path db = fs::path(dir) / "results.sqlite";
+  if (!fs::is_regular_file(db)) throw core::ConfigError(db.string(), 0, "", "no results store here (run granary sweep --out " + dir + ")");
+  ResultsStore store(db.string(), false);
+  SweepSummary s;
+  s.name = store.meta("name");
+  const std::string total = store.meta("trials_total");
+  s.trials_total = total.empty() ? 0 : std::stoul(total);
+  const auto fields = nlohmann::json::parse(store.meta("swept_fields").empty() ? "[]" : store.meta("swept_fields"));
+  for (const auto& f : fields) s.swept_fields.push_back(f.get<std::string>());
+  const auto trials = store.trials();
+  s.trials_finished = trials.size();
+  for (const auto& t : trials) s.trials_failed += t.status != "ok";
+  if (trials.empty()) {
+    throw core::ConfigError(db.string(), 0, "", "holds no finished trial yet (0 of " + std::to_string(s.trials_total) + ")");
+  }
+  std::map<int, std::string> params;
+  for (const auto& t : trials) params[t.cell] = t.params;
+  struct Acc {
+    std::vector<double> rot, trans, p2pl, time;
+    std::size_t ok = 0;
+  };
+  std::map<std::tuple<int, std::string, std::string>, Acc> acc;
+  for (const auto& r : store.results()) {
+    Acc& a = acc[{r.cell, r.sensor, r.method}];
+    a.rot.push_back(r.rotation_error_deg);
+    a.trans.push_back(r.translation_error_m);
+    a.p2pl.push_back(r.point_to_plane_error_m);
+    a.time.push_back(r.time_ms);
+    a.ok += r.converged && r.rotation_error_deg < success.max_rotation_deg && r.translation_error_m < success.max_translation_m;
+  }
+  for (const auto& [key, a] : acc) {
+    CellSummary c;
+    c.cell = std::get<0>(key);
+    c.params = params[c.cell];
+    c.sensor = std::get<1>(key);
+    c.method = std::get<2>(key);
+    c.trials = a.rot.size();
+    c.rotation_median_deg = quantile(a.rot, 0.5);
+    c.rotation_p90_deg = quantile(a.rot, 0.9);
+    c.rotation_max_deg = quantile(a.rot, 1.0);
+    c.translation_median_m = quantile(a.trans, 0.5);
+    c.translation_p90_m = quantile(a.trans, 0.9);
+    c.translation_max_m = quantile(a.trans, 1.0);
+    c.point_to_plane_median_m = quantile(a.p2pl, 0.5);
+    c.success_rate = c.trials ? double(a.ok) / double(c.trials) : 0.0;
+    c.time_median_ms = quantile(a.time, 0.5);
+    s.rows.push_back(c);
+  }
+  return s;
+}
+
+std::string summary_table(const SweepSummary& s) {
+  std::ostringstream out;
+  out << "granary: sweep '" << s.name << "': " << s.trials_finished << " of " << s.trials_total << " trials finished";
+  if (s.partial()) out << " (partial: resume with granary sweep SPEC --out DIR --resume)";
+  if (s.trials_failed) out << ", " << s.trials_failed << " ended with an error";
+  out << "\n\n";
+  char line[512];
+  std::snprintf(line, sizeof line, "%-4s %-32s %-7s %-12s %5s %9s %9s %9s %9s %9s %7s %9s\n", "cell", "params", "sensor",
+                "method", "n", "rot med", "rot p90", "rot max", "trans med", "trans p90", "success", "time ms");
+  out << line;
+  for (const auto& c : s.rows) {
+    std::snprintf(line, sizeof line, "%-4d %-32s %-7s %-12s %5zu %9s %9s %9s %9s %9s %6.0f%% %9s\n", c.cell,
+                  params_text(c.params).substr(0, 32).c_str(), c.sensor.c_str(), c.method.c_str(), c.trials,
+                  num(c.rotation_median_deg, 3).c_str(), num(c.rotation_p90_deg, 3).c_str(),
+                  num(c.rotation_max_deg, 3).c_str(), num(c.translation_median_m, 4).c_str(),
+                  num(c.translation_p90_m, 4).c_str(), 100.0 * c.success_rate, num(c.time_median_ms, 1).c_str());
+    out << line;
+  }
+  return out.str();
+}
+
+std::string summary_csv(const SweepSummary& s) {
+  std::ostringstream out;
+  out << "cell";
+  for (const auto& f : s.swept_fields) out << "," << f;
+  out << ",sensor,method,trials,rotation_median_deg,rotation_p90_deg,rotation_max_deg,translation_median_m,"
+         "translation_p90_m,translation_max_m,point_to_plane_median_m,success_rate,time_median_ms\n";
+  for (const auto& c : s.rows) {
+    const auto p = nlohmann::json::parse(c.params, nullptr, false);
+    out << c.cell;
+    for (const auto& f : s.swept_fields) {
+      out << ",";
+      if (!p.is_discarded() && p.contains(f)) out << (p[f].is_string() ? "\"" + p[f].get<std::string>() + "\"" : p[f].dump());
+    }
+    out << "," << c.sensor << "," << c.method << "," << c.trials << "," << num(c.rotation_median_deg, 6) << ","
+        << num(c.rotation_p90_deg, 6) << "," << num(c.rotation_max_deg, 6) << "," << num(c.translation_median_m, 6)
+        << "," << num(c.translation_p90_m, 6) << "," << num(c.translation_max_m, 6) << ","
+        << num(c.point_to_plane_median_m, 6) << "," << num(c.success_rate, 4) << "," << num(c.time_median_ms, 3) << "\n";
+  }
+  return out.str();
+}
+
+std::string summary_markdown(const SweepSummary& s, const std::vector<std::string>& images) {
+  std::ostringstream out;
+  out << "# Sweep " << s.name << "\n\n" << s.trials_finished << " of " << s.trials_total << " trials finished";
+  if (s.partial()) out << " (partial)";
+  out << ". Success: converged, rotation error < 1 deg and translation error < 5 cm.\n\n";
+  for (const auto& img : images) out << "![" << img << "](" << img << ")\n\n";
+  out << "| cell | params | sensor | method | n | rot median (deg) | rot p90 | trans median (m) | trans p90 | success | time (ms) |\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& c : s.rows) {
+    out << "| " << c.cell << " | " << params_text(c.params) << " | " << c.sensor << " | " << c.method << " | " << c.trials
+        << " | " << num(c.rotation_median_deg, 3) << " | " << num(c.rotation_p90_deg, 3) << " | "
+        << num(c.translation_median_m, 4) << " | " << num(c.translation_p90_m, 4) << " | "
+        << num(100.0 * c.success_rate, 0) << "% | " << num(c.time_median_ms, 1) << " |\n";
+  }
+  return out.str();
+}
+
+std::vector<std::string> plot_summary(const SweepSummary& s, const std::string& dir) {
+  std::vector<std::string> written;
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) return written;
+  for (const auto& field : s.swept_fields) {
+    // field -> sensor -> method -> [(x, median rot, success)]
+    std::map<std::string, std::map<std::string, std::vector<std::array<double, 3>>>> series;
+    for (const auto& c : s.rows) {
+      const auto p = nlohmann::json::parse(c.params, nullptr, false);
+      if (p.is_discarded() || !p.contains(field) || !p[field].is_number()) continue;
+      series[c.sensor][c.method].push_back({p[field].get<double>(), c.rotation_median_deg, c.success_rate});
+    }
+    for (auto& [sensor, methods] : series) {
+      std::string safe = field;
+      std::replace(safe.begin(), safe.end(), '.', '_');
+      const std::string base = "plot_" + safe + "_" + sensor;
+      const fs::path data = fs::path(dir) / (base + ".dat");
+      std::ofstream dat(data);
+      std::vector<std::string> names;
+      for (auto& [method, points] : methods) {
+        std::sort(points.begin(), points.end());
+        dat << "# " << method << "\n";
+        for (const auto& pt : points) dat << pt[0] << " " << pt[1] << " " << pt[2] << "\n";
+        dat << "\n\n";
+        names.push_back(method);
+      }
+      dat.close();
+      const fs::path script = fs::path(dir) / (base + ".gp");
+      std::ofstream gp(script);
+      gp << "set terminal pngcairo size 900,420 noenhanced\nset output '" << (fs::path(dir) / (base + ".png")).string() << "'\n"
+         << "set multiplot layout 1,2 title '" << s.name << ": " << sensor << "'\nset grid\nset key top left\n"
+         << "set xlabel '" << field << "'\nset ylabel 'median rotation error (deg)'\nset logscale y\nplot ";
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        gp << (i ? ", " : "") << "'" << data.string() << "' index " << i << " using 1:2 with linespoints title '" << names[i] << "'";
+      }
+      gp << "\nunset logscale y\nset ylabel 'success rate'\nset yrange [0:1.05]\nplot ";
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        gp << (i ? ", " : "") << "'" << data.string() << "' index " << i << " using 1:3 with linespoints title '" << names[i] << "'";
+      }
+      gp << "\nunset multiplot\n";
+      gp.close();
+      if (std::system(("gnuplot '" + script.string() + "' > /dev/null 2>&1").c_str()) == 0) written.push_back(base + ".png");
+      fs::remove(data);
+      fs::remove(script);
+    }
+  }
+  return written;
+}
+
+}  // namespace granary::studies
