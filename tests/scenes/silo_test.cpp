@@ -45,7 +45,9 @@ TEST(SiloTest, ShellFacesTheAxisAndRoofFacesDown) {
       EXPECT_GT(plane.signed_distance({0, 0, 1}), 0.0);
       EXPECT_NEAR(plane.normal.z(), 0.0, 1e-12);
     }
-    if (t.semantic == SemanticClass::kRoof) EXPECT_LT(plane.normal.z(), 0.0);
+    if (t.semantic == SemanticClass::kRoof) {
+      EXPECT_LT(plane.normal.z(), 0.0);
+    }
   }
 }
 
