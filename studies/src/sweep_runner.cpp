@@ -119,7 +119,7 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const std::string& dir, const S
       nlohmann::json report;
       const auto start = std::chrono::steady_clock::now();
       try {
-        report = report_json(run_experiment(t.config));
+        report = experiment::report_json(experiment::run_experiment(t.config));
         row.status = "ok";
       } catch (const std::exception& e) {  // bad geometry for this cell: a result, not the end of the sweep
         row.status = "error";

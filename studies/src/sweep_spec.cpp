@@ -89,8 +89,8 @@ std::vector<SweepTrial> SweepSpec::trials() const {
     }
     YAML::Emitter e;
     e << doc;
-    const ExperimentConfig config =
-        parse_experiment(e.c_str(), source + " (cell " + std::to_string(c) + ": " + cells[c].label() + ")");
+    const experiment::ExperimentConfig config =
+        experiment::parse_experiment(e.c_str(), source + " (cell " + std::to_string(c) + ": " + cells[c].label() + ")");
     for (std::uint64_t seed : seeds) {
       SweepTrial t;
       t.key = "c" + std::to_string(c) + "-s" + std::to_string(seed);
@@ -127,7 +127,7 @@ SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& sour
     const std::string experiment = r.text("experiment", "default");
     std::string base_text;
     if (experiment == "default") {
-      base_text = default_experiment_yaml();
+      base_text = experiment::default_experiment_yaml();
     } else {
       const std::filesystem::path p = std::filesystem::path(base_dir) / experiment;
       std::ifstream in(p);

@@ -22,7 +22,7 @@ struct SweepTrial {
   std::string key;  // "c<cell>-s<seed>": stable across runs, shards and resumes
   int cell = 0;
   std::uint64_t seed = 0;
-  ExperimentConfig config;
+  experiment::ExperimentConfig config;
 };
 
 struct SweepSpec {
