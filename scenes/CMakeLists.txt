@@ -16,6 +16,10 @@ add_library(granary_scenes
   src/warehouse.cpp
   src/silo.cpp
   src/mesh_file.cpp
+  src/mesh_labels.cpp
+  src/mesh_reader.cpp
+  src/mesh_repair.cpp
+  src/mesh_writer.cpp
   src/scene_spec.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/presets.cpp)
 target_include_directories(granary_scenes PUBLIC include)
