@@ -14,6 +14,9 @@ add_library(granary_scenes
   src/mesh_builder.cpp
   src/grain_surface.cpp
   src/warehouse.cpp
+  src/warehouse_equipment.cpp
+  src/warehouse_hall.cpp
+  src/warehouse_structure.cpp
   src/silo.cpp
   src/mesh_file.cpp
   src/mesh_labels.cpp
