@@ -24,7 +24,10 @@ granary_test_binary(scenes_tests granary_scenes
   scenes/warehouse_test.cpp
   scenes/grain_surface_test.cpp
   scenes/silo_test.cpp
-  scenes/mesh_file_test.cpp)
+  scenes/mesh_labels_test.cpp
+  scenes/mesh_reader_test.cpp
+  scenes/mesh_repair_test.cpp
+  scenes/mesh_writer_test.cpp)
 granary_test_binary(sim_tests granary_sim
   sim/embree_scene_test.cpp
   sim/lidar_model_test.cpp

@@ -1,0 +1,52 @@
+#include "granary/scenes/mesh_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include "mesh_file_fixture.hpp"
+
+namespace granary::scenes {
+namespace {
+
+using MeshReaderTest = testing::MeshFileTest;
+
+TEST_F(MeshReaderTest, StlAndOffAreRead) {
+  const std::string off = write("tri.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n");
+  const LoadedMesh o = load_mesh_file(file(off));
+  EXPECT_EQ(o.scene.num_faces(), 2u);
+  EXPECT_EQ(o.diagnostics.open_edges, 4u);  // a square of two triangles: its rim
+  const std::string stl = write("tri.stl",
+                                "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+                                "endloop\nendfacet\nendsolid t\n");
+  const LoadedMesh s = load_mesh_file(file(stl));
+  EXPECT_EQ(s.scene.num_faces(), 1u);
+  EXPECT_EQ(s.diagnostics.open_edges, 3u);
+  EXPECT_EQ(s.scene.truth(0).semantic, SemanticClass::kUnknown);  // no labels: unknown
+}
+
+TEST_F(MeshReaderTest, UnitsAndYUpAreApplied) {
+  const std::string off = write("up.off", "OFF\n3 1 0\n0 0 0\n1000 0 0\n0 2000 0\n3 0 1 2\n");
+  MeshFileOptions o = file(off);
+  o.unit_scale_m = 0.001;
+  o.up_axis = UpAxis::kY;
+  const Eigen::AlignedBox3d box = load_mesh_file(o).scene.bounds();
+  EXPECT_NEAR(box.max().x(), 1.0, 1e-12);
+  EXPECT_NEAR(box.max().z(), 2.0, 1e-12);  // file +y is up
+  EXPECT_NEAR(box.min().y(), 0.0, 1e-12);
+}
+
+TEST_F(MeshReaderTest, EmptyMalformedAndMissingFilesNameTheFile) {
+  const std::string empty = write("empty.obj", "");
+  EXPECT_EQ(error_of(empty), empty + ": the mesh file is empty");
+  const std::string no_faces = write("verts.obj", "v 0 0 0\nv 1 0 0\n");
+  EXPECT_EQ(error_of(no_faces), no_faces + ": the mesh has no faces");
+  const std::string garbage = write("junk.ply", "this is not a ply file\n");
+  EXPECT_EQ(error_of(garbage).rfind(garbage + ": cannot read the mesh", 0), 0u) << error_of(garbage);
+  const std::string all_nan = write("nan.off", "OFF\n3 1 0\nnan 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(error_of(all_nan).rfind(all_nan + ": no usable faces", 0), 0u) << error_of(all_nan);
+  EXPECT_EQ(error_of((dir / "none.stl").string()), (dir / "none.stl").string() + ": cannot open the mesh file");
+  EXPECT_NE(error_of((dir / "x.dae").string()).find("expected a mesh file ending in .obj, .ply, .stl or .off"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace granary::scenes
