@@ -14,8 +14,15 @@ add_library(granary_scenes
   src/mesh_builder.cpp
   src/grain_surface.cpp
   src/warehouse.cpp
+  src/warehouse_equipment.cpp
+  src/warehouse_hall.cpp
+  src/warehouse_structure.cpp
   src/silo.cpp
   src/mesh_file.cpp
+  src/mesh_labels.cpp
+  src/mesh_reader.cpp
+  src/mesh_repair.cpp
+  src/mesh_writer.cpp
   src/scene_spec.cpp
   src/scene_yaml.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/presets.cpp)
