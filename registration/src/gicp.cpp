@@ -6,9 +6,8 @@ namespace granary::registration::detail {
 
 MethodOutput align_gicp(const Cloud::Ptr& source, const Cloud::Ptr& target,
                         const Eigen::Matrix4f& init, const RegistrationSettings& s) {
-  Counted<pcl::GeneralizedIterativeClosestPoint<Point, Point>> gicp;
-  gicp.setCorrespondenceRandomness(s.gicp_covariance_k);
-  return align_correspondences(gicp, source, target, init, s);
+  using Gicp = pcl::GeneralizedIterativeClosestPoint<Point, Point>;
+  return align_correspondences<Gicp>(source, target, init, s, [&](Gicp& gicp) { gicp.setCorrespondenceRandomness(s.gicp_covariance_k); });
 }
 
 }  // namespace granary::registration::detail

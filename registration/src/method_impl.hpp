@@ -19,11 +19,13 @@ class Counted : public Registration {
   int iterations() const { return this->nr_iterations_; }
 };
 
-// The settings every correspondence-based method shares (ICP, point-to-plane ICP, GICP), then
-// the alignment from `init`; each method sets its own options on `method` first.
-template <class Method, class CloudPtr>
-MethodOutput align_correspondences(Counted<Method>& method, const CloudPtr& source, const CloudPtr& target,
-                                   const Eigen::Matrix4f& init, const RegistrationSettings& s) {
+// A correspondence-based method (ICP, point-to-plane ICP, GICP) from `init`: `configure` sets
+// the method's own options, then the settings they all share.
+template <class Method, class CloudPtr, class Configure>
+MethodOutput align_correspondences(const CloudPtr& source, const CloudPtr& target, const Eigen::Matrix4f& init,
+                                   const RegistrationSettings& s, Configure&& configure) {
+  Counted<Method> method;
+  configure(method);
   method.setInputSource(source);
   method.setInputTarget(target);
   method.setMaxCorrespondenceDistance(s.max_correspondence_distance_m);
