@@ -56,6 +56,12 @@ granary_test_binary(experiment_tests granary_experiment
   experiment/method_ordering_test.cpp
   experiment/motion_experiment_test.cpp
   experiment/overlap_test.cpp)
+granary_test_binary(studies_tests granary_studies
+  studies/sweep_spec_test.cpp
+  studies/sweep_runner_test.cpp
+  studies/results_store_test.cpp
+  studies/sweep_summary_test.cpp
+  studies/regression_check_test.cpp)
 granary_test_binary(apps_tests granary_studies
   apps/cli_test.cpp
   apps/cli_scene_test.cpp

@@ -141,7 +141,8 @@ void ResultsStore::add_trial(const StoredTrial& t, const nlohmann::json& report)
     trial.text(1, t.trial).integer(2, t.cell).integer(3, static_cast<std::int64_t>(t.seed)).text(4, t.params);
     trial.text(5, t.status).text(6, t.error).real(7, t.wall_ms).text(8, report.is_null() ? "{}" : report.dump());
     trial.step();
-    if (report.contains("results")) {
+    const bool added = sqlite3_changes(db_) > 0;  // else the trial was already stored: keep its results too
+    if (added && report.contains("results")) {
       for (const auto& r : report["results"]) {
         Statement row(db_,
                       "INSERT OR IGNORE INTO results(trial, cell, seed, sensor, target, pair_kind, method, converged, "
@@ -208,8 +209,10 @@ std::size_t ResultsStore::merge_from(const std::string& other_path) {
   }
   try {
     exec("BEGIN IMMEDIATE;");
+    // Results first, of the trials new here only: a trial kept from this store keeps its own.
+    exec("INSERT OR IGNORE INTO results SELECT * FROM other.results "
+         "WHERE trial NOT IN (SELECT trial FROM main.trials);");
     exec("INSERT OR IGNORE INTO trials SELECT * FROM other.trials;");
-    exec("INSERT OR IGNORE INTO results SELECT * FROM other.results;");
     exec("INSERT OR IGNORE INTO meta SELECT * FROM other.meta;");
     exec("COMMIT;");
   } catch (const std::exception& e) {

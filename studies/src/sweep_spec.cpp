@@ -1,5 +1,6 @@
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -27,6 +28,21 @@ std::vector<std::string> split_path(const std::string& dotted) {
   return parts;
 }
 
+// The element of `list` that a path segment names.
+std::size_t list_index(const YAML::Node& list, const std::string& segment, core::MapReader& spec,
+                       const std::string& field) {
+  std::size_t index = 0;
+  try {
+    index = std::stoul(segment);
+  } catch (const std::exception&) {
+    spec.fail(field, "expected a list index at '" + segment + "'");
+  }
+  if (index >= list.size()) {
+    spec.fail(field, "expected an index below " + std::to_string(list.size()) + " at '" + segment + "'");
+  }
+  return index;
+}
+
 // Sets the node at a dotted path ("pipeline.registration.max_iterations", "sensors.1.xyz_m"),
 // creating maps on the way. A number segment indexes a list.
 void set_path(YAML::Node root, const std::vector<std::string>& parts, const YAML::Node& value, core::MapReader& spec,
@@ -35,23 +51,15 @@ void set_path(YAML::Node root, const std::vector<std::string>& parts, const YAML
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     const std::string& p = parts[i];
     if (node.IsSequence()) {
-      std::size_t index = 0;
-      try {
-        index = std::stoul(p);
-      } catch (const std::exception&) {
-        spec.fail(field, "expected a list index at '" + p + "'");
-      }
-      if (index >= node.size()) spec.fail(field, "expected an index below " + std::to_string(node.size()) + " at '" + p + "'");
-      node.reset(node[index]);
+      node.reset(node[list_index(node, p, spec, field)]);
     } else {
       if (!node[p]) node[p] = YAML::Node(YAML::NodeType::Map);
       node.reset(node[p]);
     }
+    if (node.IsScalar()) spec.fail(field, "expected a map or a list at '" + p + "'");
   }
   if (node.IsSequence()) {
-    const std::size_t index = std::stoul(parts.back());
-    if (index >= node.size()) spec.fail(field, "expected an index below " + std::to_string(node.size()));
-    node[index] = value;
+    node[list_index(node, parts.back(), spec, field)] = value;
   } else {
     node[parts.back()] = value;
   }
@@ -89,8 +97,14 @@ std::vector<SweepTrial> SweepSpec::trials() const {
     }
     YAML::Emitter e;
     e << doc;
-    const experiment::ExperimentConfig config =
-        experiment::parse_experiment(e.c_str(), source + " (cell " + std::to_string(c) + ": " + cells[c].label() + ")");
+    const std::string cell_source = source + " (cell " + std::to_string(c) + ": " + cells[c].label() + ")";
+    experiment::ExperimentConfig config;
+    try {
+      config = experiment::parse_experiment(e.c_str(), cell_source);
+    } catch (const core::ConfigError& error) {
+      // Without the line: it counts lines of the cell's experiment as emitted here, which no file holds.
+      throw core::ConfigError(error.file, 0, error.field, error.message);
+    }
     for (std::uint64_t seed : seeds) {
       SweepTrial t;
       t.key = "c" + std::to_string(c) + "-s" + std::to_string(seed);
@@ -156,11 +170,17 @@ SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& sour
         for (int i = 1; i <= n; ++i) spec.seeds.push_back(static_cast<std::uint64_t>(i));
       } else if (s.IsSequence() && s.size() > 0) {
         for (const auto& v : s) {
+          std::uint64_t seed = 0;
           try {
-            spec.seeds.push_back(v.as<std::uint64_t>());
+            seed = v.as<std::uint64_t>();
           } catch (const YAML::Exception&) {
             r.fail("seeds", "expected a count or a list of non-negative integers");
           }
+          // Two trials with one key would be one stored row: the sweep could never be complete.
+          if (std::find(spec.seeds.begin(), spec.seeds.end(), seed) != spec.seeds.end()) {
+            r.fail("seeds", "expected distinct seeds, got " + std::to_string(seed) + " twice");
+          }
+          spec.seeds.push_back(seed);
         }
       } else {
         r.fail("seeds", "expected a count or a list of non-negative integers");

@@ -1,0 +1,204 @@
+#include "granary/studies/sweep_summary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "../config_error_of.hpp"
+#include "hand_filled_store.hpp"
+
+namespace granary::studies {
+namespace {
+
+using testing::ok_trial;
+using testing::report_of;
+using testing::ScratchDir;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const std::string kFine = R"({"pipeline.voxel_leaf_m":0.1})";
+const std::string kCoarse = R"({"pipeline.voxel_leaf_m":0.2})";
+
+// Eight stored trials: cell 0 has five seeds of front/gicp with hand-picked errors, cell 1 two
+// seeds of front/gicp (one rotation not finite) and a third that ended with an error.
+void fill(ResultsStore& store) {
+  store.set_meta("name", "hand");
+  store.set_meta("trials_total", "8");
+  store.set_meta("swept_fields", R"(["pipeline.voxel_leaf_m"])");
+  const double rotation_deg[] = {0.4, 0.1, 2.0, 0.3, 0.2};  // unsorted on purpose
+  const double translation_m[] = {0.04, 0.01, 0.10, 0.03, 0.02};
+  const double time_ms[] = {40.0, 10.0, 50.0, 30.0, 20.0};
+  for (int i = 0; i < 5; ++i) {
+    const bool converged = i != 3;  // seed 4 did not converge: no success despite small errors
+    store.add_trial(
+        ok_trial(0, i + 1, kFine),
+        report_of({{"front", "gicp", converged, rotation_deg[i], translation_m[i], 0.001 * (i + 1), time_ms[i]}}));
+  }
+  store.add_trial(ok_trial(1, 1, kCoarse), report_of({{"front", "gicp", true, 1.0, 0.01, 0.002, 12.0}}));
+  store.add_trial(ok_trial(1, 2, kCoarse), report_of({{"front", "gicp", false, kNaN, 0.5, 0.004, 14.0}}));
+  store.add_trial(testing::failed_trial(1, 3, kCoarse, "too few points"), nullptr);
+}
+
+TEST(QuantileTest, InterpolatesLinearlyBetweenSortedValues) {
+  EXPECT_DOUBLE_EQ(quantile({4.0, 1.0, 3.0, 2.0}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(quantile({4.0, 1.0, 3.0, 2.0}, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(quantile({4.0, 1.0, 3.0, 2.0}, 1.0), 4.0);
+  EXPECT_DOUBLE_EQ(quantile({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 0.9), 9.1);  // position 0.9 * 9 = 8.1
+  EXPECT_DOUBLE_EQ(quantile({5.0}, 0.9), 5.0);
+}
+
+TEST(QuantileTest, IgnoresWhatIsNotFiniteAndIsNaNForNothing) {
+  EXPECT_DOUBLE_EQ(quantile({kNaN, 3.0, std::numeric_limits<double>::infinity(), 1.0}, 0.5), 2.0);
+  EXPECT_TRUE(std::isnan(quantile({}, 0.5)));
+  EXPECT_TRUE(std::isnan(quantile({kNaN}, 0.5)));
+}
+
+TEST(SweepSummaryTest, QuantilesMeansAndSuccessOfAHandFilledStore) {
+  ScratchDir scratch;
+  {
+    ResultsStore store(scratch.store(), true);
+    fill(store);
+  }
+  const SweepSummary s = summarize_sweep(scratch.dir());
+  EXPECT_EQ(s.name, "hand");
+  EXPECT_EQ(s.trials_total, 8u);
+  EXPECT_EQ(s.trials_finished, 8u);
+  EXPECT_EQ(s.trials_failed, 1u);
+  EXPECT_FALSE(s.partial());
+  EXPECT_EQ(s.swept_fields, std::vector<std::string>{"pipeline.voxel_leaf_m"});
+  ASSERT_EQ(s.rows.size(), 2u);
+
+  const CellSummary& fine = s.rows[0];
+  EXPECT_EQ(fine.cell, 0);
+  EXPECT_EQ(fine.params, kFine);
+  EXPECT_EQ(fine.sensor, "front");
+  EXPECT_EQ(fine.method, "gicp");
+  EXPECT_EQ(fine.trials, 5u);
+  EXPECT_DOUBLE_EQ(fine.rotation_median_deg, 0.3);
+  EXPECT_NEAR(fine.rotation_p90_deg, 1.36, 1e-12);  // 0.4 + 0.6 * (2.0 - 0.4)
+  EXPECT_DOUBLE_EQ(fine.rotation_max_deg, 2.0);
+  EXPECT_DOUBLE_EQ(fine.translation_median_m, 0.03);
+  EXPECT_NEAR(fine.translation_p90_m, 0.076, 1e-12);  // 0.04 + 0.6 * (0.10 - 0.04)
+  EXPECT_DOUBLE_EQ(fine.translation_max_m, 0.10);
+  EXPECT_NEAR(fine.point_to_plane_median_m, 0.003, 1e-12);
+  EXPECT_DOUBLE_EQ(fine.time_median_ms, 30.0);
+  // Seeds 1, 2 and 5 succeed; seed 3 is 2 deg off, seed 4 did not converge.
+  EXPECT_DOUBLE_EQ(fine.success_rate, 0.6);
+
+  const CellSummary& coarse = s.rows[1];
+  EXPECT_EQ(coarse.cell, 1);
+  EXPECT_EQ(coarse.params, kCoarse);
+  EXPECT_EQ(coarse.trials, 2u);                       // the failed trial has no registration to count
+  EXPECT_DOUBLE_EQ(coarse.rotation_median_deg, 1.0);  // the NaN left out
+  EXPECT_NEAR(coarse.translation_median_m, 0.255, 1e-12);
+  EXPECT_NEAR(coarse.translation_p90_m, 0.451, 1e-12);  // 0.01 + 0.9 * (0.5 - 0.01)
+  EXPECT_DOUBLE_EQ(coarse.time_median_ms, 13.0);
+  EXPECT_DOUBLE_EQ(coarse.success_rate, 0.0);  // 1.0 deg is not below 1 deg
+}
+
+TEST(SweepSummaryTest, TheSuccessCriterionIsTheCallers) {
+  ScratchDir scratch;
+  {
+    ResultsStore store(scratch.store(), true);
+    fill(store);
+  }
+  const SweepSummary s = summarize_sweep(scratch.dir(), SuccessCriterion{5.0, 0.2});
+  EXPECT_DOUBLE_EQ(s.rows[0].success_rate, 0.8);  // seed 3's 2 deg and 10 cm now pass
+  EXPECT_DOUBLE_EQ(s.rows[1].success_rate, 0.5);
+}
+
+TEST(SweepSummaryTest, AStoreMissingTrialsIsPartial) {
+  ScratchDir scratch;
+  {
+    ResultsStore store(scratch.store(), true);
+    fill(store);
+    store.set_meta("trials_total", "10");
+  }
+  const SweepSummary s = summarize_sweep(scratch.dir());
+  EXPECT_TRUE(s.partial());
+  EXPECT_NE(summary_table(s).find("8 of 10 trials finished (partial"), std::string::npos);
+}
+
+TEST(SweepSummaryTest, NoStoreOrNoTrialIsAnErrorThatSaysSo) {
+  ScratchDir scratch;
+  const std::string db = scratch.store();
+  EXPECT_EQ(testing::config_error_of([&] { summarize_sweep(scratch.dir()); }).rfind(db + ": no results store here", 0),
+            0u);
+  {
+    ResultsStore store(db, true);
+    store.set_meta("trials_total", "4");
+  }
+  EXPECT_EQ(testing::config_error_of([&] { summarize_sweep(scratch.dir()); }),
+            db + ": holds no finished trial yet (0 of 4)");
+}
+
+TEST(SweepSummaryTest, CsvShowsTheNumbers) {
+  ScratchDir scratch;
+  {
+    ResultsStore store(scratch.store(), true);
+    fill(store);
+  }
+  std::istringstream csv(summary_csv(summarize_sweep(scratch.dir())));
+  std::string header, fine, coarse, extra;
+  std::getline(csv, header);
+  std::getline(csv, fine);
+  std::getline(csv, coarse);
+  EXPECT_FALSE(std::getline(csv, extra));
+  EXPECT_EQ(header,
+            "cell,pipeline.voxel_leaf_m,sensor,method,trials,rotation_median_deg,rotation_p90_deg,rotation_max_deg,"
+            "translation_median_m,translation_p90_m,translation_max_m,point_to_plane_median_m,success_rate,"
+            "time_median_ms");
+  EXPECT_EQ(fine, "0,0.1,front,gicp,5,0.300000,1.360000,2.000000,0.030000,0.076000,0.100000,0.003000,0.6000,30.000");
+  EXPECT_EQ(coarse, "1,0.2,front,gicp,2,1.000000,1.000000,1.000000,0.255000,0.451000,0.500000,0.003000,0.0000,13.000");
+}
+
+TEST(SweepSummaryTest, TableAndMarkdownShowTheNumbers) {
+  ScratchDir scratch;
+  {
+    ResultsStore store(scratch.store(), true);
+    fill(store);
+  }
+  const SweepSummary s = summarize_sweep(scratch.dir());
+  const std::string table = summary_table(s);
+  EXPECT_EQ(table.rfind("granary: sweep 'hand': 8 of 8 trials finished, 1 ended with an error\n", 0), 0u) << table;
+  std::istringstream lines(table);
+  std::string line, row;
+  while (std::getline(lines, line)) {
+    if (line.rfind("0 ", 0) == 0) row = line;
+  }
+  std::istringstream words(row);
+  std::vector<std::string> cells;
+  for (std::string w; words >> w;) cells.push_back(w);
+  EXPECT_EQ(cells, (std::vector<std::string>{"0", "pipeline.voxel_leaf_m=0.1", "front", "gicp", "5", "0.300", "1.360",
+                                             "2.000", "0.0300", "0.0760", "60%", "30.0"}))
+      << table;
+
+  const std::string md = summary_markdown(s, {"plot_a.png"});
+  EXPECT_NE(md.find("![plot_a.png](plot_a.png)"), std::string::npos) << md;
+  EXPECT_NE(
+      md.find("| 0 | pipeline.voxel_leaf_m=0.1 | front | gicp | 5 | 0.300 | 1.360 | 0.0300 | 0.0760 | 60% | 30.0 |"),
+      std::string::npos)
+      << md;
+  EXPECT_NE(
+      md.find("| 1 | pipeline.voxel_leaf_m=0.2 | front | gicp | 2 | 1.000 | 1.000 | 0.2550 | 0.4510 | 0% | 13.0 |"),
+      std::string::npos)
+      << md;
+}
+
+TEST(SweepSummaryTest, NothingNumericSweptIsNothingToPlot) {
+  ScratchDir scratch;
+  SweepSummary s;
+  s.name = "models";
+  s.swept_fields = {"sensors.0.model"};
+  CellSummary row;
+  row.params = R"({"sensors.0.model":"[vlp16]"})";
+  row.sensor = "front";
+  row.method = "gicp";
+  s.rows = {row};
+  EXPECT_TRUE(plot_summary(s, scratch.dir()).empty());
+  EXPECT_TRUE(std::filesystem::is_empty(scratch.dir()));
+}
+
+}  // namespace
+}  // namespace granary::studies
