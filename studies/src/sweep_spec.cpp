@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "granary/core/config_error.hpp"
-#include "granary/studies/sweep.hpp"
-#include "granary/sim/random.hpp"
 #include "granary/core/config_reader.hpp"
+#include "granary/core/random.hpp"
+#include "granary/studies/sweep.hpp"
 
 namespace granary::studies {
 namespace {
@@ -78,6 +80,138 @@ void merge_into(YAML::Node base, const YAML::Node& overrides) {
   }
 }
 
+int line_of(const YAML::Exception& e) { return e.mark.line >= 0 ? e.mark.line + 1 : 0; }
+
+YAML::Node load_spec_root(const std::string& yaml_text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw core::ConfigError(source, line_of(e), "", "invalid YAML: " + e.msg);
+  }
+  if (!root || !root.IsMap()) {
+    throw core::ConfigError(source, 0, "", "expected a map with name, experiment, seeds and grid or random");
+  }
+  return root;
+}
+
+// `experiment`: the built-in default experiment, or a file relative to the spec's directory.
+std::string read_experiment_text(core::MapReader& r, const std::string& base_dir) {
+  const std::string experiment = r.text("experiment", "default");
+  if (experiment == "default") return experiment::default_experiment_yaml();
+  std::ifstream in(std::filesystem::path(base_dir) / experiment);
+  if (!in) r.fail("experiment", "expected 'default' or a readable experiment file, got '" + experiment + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The experiment every trial starts from: `overrides` applied to the experiment's text.
+std::string with_overrides(core::MapReader& r, const std::string& experiment_text) {
+  YAML::Node base = YAML::Load(experiment_text);
+  if (r.has("overrides")) {
+    const YAML::Node o = r.node("overrides");
+    if (!o.IsMap()) r.fail("overrides", "expected a map of experiment fields");
+    merge_into(base, o);
+  }
+  YAML::Emitter e;
+  e << base;
+  return e.c_str();
+}
+
+// `seeds`: a count n (seeds 1..n) or a list of distinct seeds; seed 1 alone when absent.
+std::vector<std::uint64_t> read_seeds(core::MapReader& r) {
+  if (!r.has("seeds")) return {1};
+  const YAML::Node s = r.node("seeds");
+  std::vector<std::uint64_t> seeds;
+  if (s.IsScalar()) {
+    const int n = r.integer("seeds", 1, 1);
+    for (int i = 1; i <= n; ++i) seeds.push_back(static_cast<std::uint64_t>(i));
+    return seeds;
+  }
+  if (!s.IsSequence() || s.size() == 0) r.fail("seeds", "expected a count or a list of non-negative integers");
+  for (const auto& v : s) {
+    std::uint64_t seed = 0;
+    try {
+      seed = v.as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+      r.fail("seeds", "expected a count or a list of non-negative integers");
+    }
+    // Two trials with one key would be one stored row: the sweep could never be complete.
+    if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end()) {
+      r.fail("seeds", "expected distinct seeds, got " + std::to_string(seed) + " twice");
+    }
+    seeds.push_back(seed);
+  }
+  return seeds;
+}
+
+// `grid`: every combination of the listed values, the first field varying slowest.
+void read_grid(core::MapReader& r, SweepSpec& spec) {
+  const YAML::Node g = r.node("grid");
+  if (!g.IsMap() || g.size() == 0) r.fail("grid", "expected a map of field -> list of values");
+  spec.cells = {SweepCell{}};
+  for (const auto& kv : g) {
+    const std::string field = kv.first.Scalar();
+    if (!kv.second.IsSequence() || kv.second.size() == 0) r.fail("grid." + field, "expected a non-empty list of values");
+    spec.swept_fields.push_back(field);
+    std::vector<SweepCell> next;
+    for (const auto& cell : spec.cells) {
+      for (const auto& v : kv.second) {
+        SweepCell c = cell;
+        c.values.emplace_back(field, YAML::Clone(v));
+        next.push_back(c);
+      }
+    }
+    spec.cells = std::move(next);
+  }
+}
+
+// `random`: `samples` cells, each field drawn uniformly in [min, max] from its own stream of the
+// sampling `seed`, so that the same seed gives the same cells.
+void read_random(core::MapReader& r, SweepSpec& spec) {
+  core::MapReader rr = core::child_map(r, "random");
+  const int samples = rr.integer("samples", 10, 1);
+  const auto seed = static_cast<std::uint64_t>(rr.integer("seed", 1, 0));
+  if (!rr.has("fields")) rr.fail("fields", "expected a map of field -> {min, max}");
+  core::MapReader fields = core::child_map(rr, "fields");
+  std::vector<std::tuple<std::string, double, double>> ranges;
+  for (const auto& kv : rr.node("fields")) {
+    const std::string field = kv.first.Scalar();
+    core::MapReader f = core::child_map(fields, field);
+    const double lo = f.number("min", 0.0);
+    const double hi = f.number("max", 0.0);
+    if (!(hi > lo)) f.fail("max", "expected max > min");
+    f.reject_unknown();
+    ranges.emplace_back(field, lo, hi);
+    spec.swept_fields.push_back(field);
+  }
+  rr.reject_unknown();
+  spec.cells.clear();
+  for (int i = 0; i < samples; ++i) {
+    SweepCell c;
+    for (const auto& [field, lo, hi] : ranges) {
+      const double u = core::uniform01(core::derive_seed(seed, core::stream_id(field)), static_cast<std::uint64_t>(i));
+      c.values.emplace_back(field, YAML::Node(lo + (hi - lo) * u));
+    }
+    spec.cells.push_back(c);
+  }
+}
+
+// The cells: a grid, a random sample, or the base experiment alone.
+void read_cells(core::MapReader& r, SweepSpec& spec) {
+  const bool grid = r.has("grid");
+  const bool random = r.has("random");
+  if (grid && random) r.fail("random", "expected either grid or random, not both");
+  if (grid) {
+    read_grid(r, spec);
+  } else if (random) {
+    read_random(r, spec);
+  } else {
+    spec.cells = {SweepCell{}};
+  }
+}
+
 }  // namespace
 
 std::string SweepCell::label() const {
@@ -126,125 +260,19 @@ std::string SweepSpec::fingerprint() const {
 }
 
 SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& source, const std::string& base_dir) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw core::ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
-  }
-  if (!root || !root.IsMap()) throw core::ConfigError(source, 0, "", "expected a map with name, experiment, seeds and grid or random");
+  const YAML::Node root = load_spec_root(yaml_text, source);
   SweepSpec spec;
   spec.source = source;
   try {
     core::MapReader r(source, root, "");
     spec.name = r.text("name", std::filesystem::path(source).stem().string());
-    const std::string experiment = r.text("experiment", "default");
-    std::string base_text;
-    if (experiment == "default") {
-      base_text = experiment::default_experiment_yaml();
-    } else {
-      const std::filesystem::path p = std::filesystem::path(base_dir) / experiment;
-      std::ifstream in(p);
-      if (!in) r.fail("experiment", "expected 'default' or a readable experiment file, got '" + experiment + "'");
-      std::stringstream text;
-      text << in.rdbuf();
-      base_text = text.str();
-    }
-    YAML::Node base = YAML::Load(base_text);
-    if (r.has("overrides")) {
-      const YAML::Node o = r.node("overrides");
-      if (!o.IsMap()) r.fail("overrides", "expected a map of experiment fields");
-      merge_into(base, o);
-    } else {
-      r.node("overrides");
-    }
-    {
-      YAML::Emitter e;
-      e << base;
-      spec.base_yaml = e.c_str();
-    }
-    if (r.has("seeds")) {
-      const YAML::Node s = r.node("seeds");
-      if (s.IsScalar()) {
-        const int n = r.integer("seeds", 1, 1);
-        for (int i = 1; i <= n; ++i) spec.seeds.push_back(static_cast<std::uint64_t>(i));
-      } else if (s.IsSequence() && s.size() > 0) {
-        for (const auto& v : s) {
-          std::uint64_t seed = 0;
-          try {
-            seed = v.as<std::uint64_t>();
-          } catch (const YAML::Exception&) {
-            r.fail("seeds", "expected a count or a list of non-negative integers");
-          }
-          // Two trials with one key would be one stored row: the sweep could never be complete.
-          if (std::find(spec.seeds.begin(), spec.seeds.end(), seed) != spec.seeds.end()) {
-            r.fail("seeds", "expected distinct seeds, got " + std::to_string(seed) + " twice");
-          }
-          spec.seeds.push_back(seed);
-        }
-      } else {
-        r.fail("seeds", "expected a count or a list of non-negative integers");
-      }
-    } else {
-      r.node("seeds");
-      spec.seeds = {1};
-    }
-    const bool grid = r.has("grid");
-    const bool random = r.has("random");
-    if (grid && random) r.fail("random", "expected either grid or random, not both");
-    spec.cells = {SweepCell{}};
-    if (grid) {
-      const YAML::Node g = r.node("grid");
-      if (!g.IsMap() || g.size() == 0) r.fail("grid", "expected a map of field -> list of values");
-      for (const auto& kv : g) {
-        const std::string field = kv.first.Scalar();
-        if (!kv.second.IsSequence() || kv.second.size() == 0) r.fail("grid." + field, "expected a non-empty list of values");
-        spec.swept_fields.push_back(field);
-        std::vector<SweepCell> next;
-        for (const auto& cell : spec.cells) {
-          for (const auto& v : kv.second) {
-            SweepCell c = cell;
-            c.values.emplace_back(field, YAML::Clone(v));
-            next.push_back(c);
-          }
-        }
-        spec.cells = std::move(next);
-      }
-    } else if (random) {
-      core::MapReader rr = core::child_map(r, "random");
-      const int samples = rr.integer("samples", 10, 1);
-      const auto seed = static_cast<std::uint64_t>(rr.integer("seed", 1, 0));
-      if (!rr.has("fields")) rr.fail("fields", "expected a map of field -> {min, max}");
-      core::MapReader fields = core::child_map(rr, "fields");
-      std::vector<std::tuple<std::string, double, double>> ranges;
-      for (const auto& kv : rr.node("fields")) {
-        const std::string field = kv.first.Scalar();
-        core::MapReader f = core::child_map(fields, field);
-        const double lo = f.number("min", 0.0);
-        const double hi = f.number("max", 0.0);
-        if (!(hi > lo)) f.fail("max", "expected max > min");
-        f.reject_unknown();
-        ranges.emplace_back(field, lo, hi);
-        spec.swept_fields.push_back(field);
-      }
-      rr.reject_unknown();
-      spec.cells.clear();
-      for (int i = 0; i < samples; ++i) {
-        SweepCell c;
-        for (std::size_t f = 0; f < ranges.size(); ++f) {
-          const auto& [field, lo, hi] = ranges[f];
-          const double u = core::uniform01(core::derive_seed(seed, core::stream_id(field)), static_cast<std::uint64_t>(i));
-          c.values.emplace_back(field, YAML::Node(lo + (hi - lo) * u));
-        }
-        spec.cells.push_back(c);
-      }
-    } else {
-      r.node("grid");
-      r.node("random");
-    }
+    const std::string experiment_text = read_experiment_text(r, base_dir);
+    spec.base_yaml = with_overrides(r, experiment_text);
+    spec.seeds = read_seeds(r);
+    read_cells(r, spec);
     r.reject_unknown();
   } catch (const YAML::Exception& e) {
-    throw core::ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
+    throw core::ConfigError(source, line_of(e), "", "unexpected YAML structure: " + e.msg);
   }
   spec.trials();  // validates every cell's experiment now, before anything runs
   return spec;
