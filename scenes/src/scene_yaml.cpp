@@ -58,6 +58,20 @@ double read_angle(core::MapReader& r, const std::string& key_deg, double fallbac
   return r.positive(key_deg, fallback_rad / kRadPerDeg) * kRadPerDeg;
 }
 
+Eigen::Vector2d read_point(core::MapReader& m, const std::string& key, const Eigen::Vector2d& fallback) {
+  return m.vec2(key, fallback);
+}
+Eigen::Vector3d read_point(core::MapReader& m, const std::string& key, const Eigen::Vector3d& fallback) {
+  return m.vec3(key, fallback);
+}
+
+// The two ends of a straight feature, start_m then end_m, over their defaults.
+template <class Point>
+void read_ends(core::MapReader& m, Point& start, Point& end) {
+  start = read_point(m, "start_m", start);
+  end = read_point(m, "end_m", end);
+}
+
 void read_grain(core::MapReader& g, scenes::GrainSurfaceParams& p) {
   p.seed = static_cast<std::uint64_t>(g.integer("seed", static_cast<int>(p.seed), 0));
   p.undulation_amplitude_m = g.non_negative("undulation_amplitude_m", p.undulation_amplitude_m);
@@ -72,8 +86,7 @@ void read_grain(core::MapReader& g, scenes::GrainSurfaceParams& p) {
   read_list<scenes::GrainRidge>(g, "ridges", "{start_m, end_m, height_m, repose_angle_deg}", p.ridges,
                                 [](core::MapReader& m) {
                                   scenes::GrainRidge ridge;
-                                  ridge.start_xy_m = m.vec2("start_m", ridge.start_xy_m);
-                                  ridge.end_xy_m = m.vec2("end_m", ridge.end_xy_m);
+                                  read_ends(m, ridge.start_xy_m, ridge.end_xy_m);
                                   ridge.height_m = m.positive("height_m", ridge.height_m);
                                   ridge.repose_angle_rad = read_angle(m, "repose_angle_deg", ridge.repose_angle_rad);
                                   return ridge;
@@ -81,8 +94,7 @@ void read_grain(core::MapReader& g, scenes::GrainSurfaceParams& p) {
   read_list<scenes::RobotTrack>(g, "tracks", "{start_m, end_m, gauge_m, rut_width_m, depth_m}", p.tracks,
                                 [](core::MapReader& m) {
                                   scenes::RobotTrack t;
-                                  t.start_xy_m = m.vec2("start_m", t.start_xy_m);
-                                  t.end_xy_m = m.vec2("end_m", t.end_xy_m);
+                                  read_ends(m, t.start_xy_m, t.end_xy_m);
                                   t.gauge_m = m.positive("gauge_m", t.gauge_m);
                                   t.rut_width_m = m.positive("rut_width_m", t.rut_width_m);
                                   t.depth_m = m.positive("depth_m", t.depth_m);
@@ -127,6 +139,16 @@ void read_openings(core::MapReader& r, scenes::WarehouseParams& p) {
                                  });
 }
 
+// Equipment that runs straight from start_m to end_m with one size across (a duct's or pipe's
+// radius, a conveyor's width), read over the type's defaults.
+template <class T, class Point>
+T read_run(core::MapReader& m, Point T::*start, Point T::*end, double T::*size, const std::string& size_key) {
+  T item;
+  read_ends(m, item.*start, item.*end);
+  item.*size = m.positive(size_key, item.*size);
+  return item;
+}
+
 // The equipment standing in the hall or fixed to its walls and roof.
 void read_equipment(core::MapReader& r, scenes::WarehouseParams& p) {
   read_list<scenes::BoxEquipment>(r, "boxes", "{center_m, size_m}", p.boxes, [](core::MapReader& m) {
@@ -136,19 +158,14 @@ void read_equipment(core::MapReader& r, scenes::WarehouseParams& p) {
     box.size_m = m.vec3("size_m", box.size_m);
     return box;
   });
-  read_list<scenes::DuctEquipment>(r, "ducts", "{start_m, end_m, radius_m}", p.ducts, [](core::MapReader& m) {
-    scenes::DuctEquipment duct;
-    duct.start_xy_m = m.vec2("start_m", duct.start_xy_m);
-    duct.end_xy_m = m.vec2("end_m", duct.end_xy_m);
-    duct.radius_m = m.positive("radius_m", duct.radius_m);
-    return duct;
+  using scenes::ConveyorEquipment;
+  using scenes::DuctEquipment;
+  using scenes::PipeEquipment;
+  read_list<DuctEquipment>(r, "ducts", "{start_m, end_m, radius_m}", p.ducts, [](core::MapReader& m) {
+    return read_run(m, &DuctEquipment::start_xy_m, &DuctEquipment::end_xy_m, &DuctEquipment::radius_m, "radius_m");
   });
-  read_list<scenes::ConveyorEquipment>(r, "conveyors", "{start_m, end_m, width_m}", p.conveyors, [](core::MapReader& m) {
-    scenes::ConveyorEquipment c;
-    c.start_m = m.vec3("start_m", c.start_m);
-    c.end_m = m.vec3("end_m", c.end_m);
-    c.width_m = m.positive("width_m", c.width_m);
-    return c;
+  read_list<ConveyorEquipment>(r, "conveyors", "{start_m, end_m, width_m}", p.conveyors, [](core::MapReader& m) {
+    return read_run(m, &ConveyorEquipment::start_m, &ConveyorEquipment::end_m, &ConveyorEquipment::width_m, "width_m");
   });
   read_list<scenes::LadderEquipment>(r, "ladders", "{wall, position_m, height_m, width_m}", p.ladders,
                                      [](core::MapReader& m) {
@@ -165,12 +182,8 @@ void read_equipment(core::MapReader& r, scenes::WarehouseParams& p) {
     l.size_m = m.vec3("size_m", l.size_m);
     return l;
   });
-  read_list<scenes::PipeEquipment>(r, "pipes", "{start_m, end_m, radius_m}", p.pipes, [](core::MapReader& m) {
-    scenes::PipeEquipment pipe;
-    pipe.start_m = m.vec3("start_m", pipe.start_m);
-    pipe.end_m = m.vec3("end_m", pipe.end_m);
-    pipe.radius_m = m.positive("radius_m", pipe.radius_m);
-    return pipe;
+  read_list<PipeEquipment>(r, "pipes", "{start_m, end_m, radius_m}", p.pipes, [](core::MapReader& m) {
+    return read_run(m, &PipeEquipment::start_m, &PipeEquipment::end_m, &PipeEquipment::radius_m, "radius_m");
   });
   read_list<scenes::Walkway>(r, "walkways", "{wall, start_m, end_m, height_m, width_m}", p.walkways, [](core::MapReader& m) {
     scenes::Walkway w;

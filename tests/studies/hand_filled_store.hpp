@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -11,6 +12,9 @@
 #include "granary/studies/results_store.hpp"
 
 namespace granary::testing {
+
+// A metric a trial could not compute, as the store keeps it.
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // One registration of a trial, as a report's `results` row holds it.
 struct HandResult {

@@ -16,7 +16,7 @@ using testing::ok_trial;
 using testing::report_of;
 using testing::ScratchDir;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using testing::kNaN;
 
 TEST(ResultsStoreTest, RoundTripsTrialsAndResults) {
   ScratchDir scratch;

@@ -16,7 +16,7 @@ using testing::ok_trial;
 using testing::report_of;
 using testing::ScratchDir;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using testing::kNaN;
 const std::string kFine = R"({"pipeline.voxel_leaf_m":0.1})";
 const std::string kCoarse = R"({"pipeline.voxel_leaf_m":0.2})";
 
