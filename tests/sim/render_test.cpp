@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::array<std::uint8_t, 3> pixel(const Image& im, int x, int y) {
+std::array<std::uint8_t, 3> pixel(const core::RgbImage& im, int x, int y) {
   const std::size_t i = (static_cast<std::size_t>(y) * im.width_px + x) * 3;
   return {im.rgb[i], im.rgb[i + 1], im.rgb[i + 2]};
 }
@@ -36,7 +36,7 @@ TEST(RenderTest, TopViewOfAHallLooksThroughTheRoofAtTheGrain) {
   p.boxes.clear();
   p.ducts.clear();
   p.column_spacing_m = 0;
-  const Image im = render_scene(scenes::make_warehouse(p), {View::kTop, 200, 100});
+  const core::RgbImage im = render_scene(scenes::make_warehouse(p), {View::kTop, 200, 100});
   ASSERT_EQ(im.rgb.size(), 200u * 100u * 3u);
   EXPECT_TRUE(is_shade_of(pixel(im, 100, 50), scenes::SemanticClass::kGrain));
   EXPECT_TRUE(is_shade_of(pixel(im, 100, 30), scenes::SemanticClass::kGrain));
@@ -49,14 +49,14 @@ TEST(RenderTest, SideViewShowsTheFarWallThroughTheNearOne) {
   p.boxes.clear();
   p.ducts.clear();
   p.column_spacing_m = 0;
-  const Image im = render_scene(scenes::make_warehouse(p), {View::kSide, 200, 100});
+  const core::RgbImage im = render_scene(scenes::make_warehouse(p), {View::kSide, 200, 100});
   EXPECT_TRUE(is_shade_of(pixel(im, 100, 50), scenes::SemanticClass::kWall));
 }
 
 TEST(RenderTest, SameSceneSameImage) {
   const scenes::Scene scene = scenes::make_silo({});
-  const Image a = render_scene(scene, {View::kIso, 120, 80});
-  const Image b = render_scene(scene, {View::kIso, 120, 80});
+  const core::RgbImage a = render_scene(scene, {View::kIso, 120, 80});
+  const core::RgbImage b = render_scene(scene, {View::kIso, 120, 80});
   EXPECT_EQ(a.rgb, b.rgb);
 }
 
