@@ -58,6 +58,7 @@ double read_angle(core::MapReader& r, const std::string& key_deg, double fallbac
   return r.positive(key_deg, fallback_rad / kRadPerDeg) * kRadPerDeg;
 }
 
+double read_point(core::MapReader& m, const std::string& key, double fallback) { return m.number(key, fallback); }
 Eigen::Vector2d read_point(core::MapReader& m, const std::string& key, const Eigen::Vector2d& fallback) {
   return m.vec2(key, fallback);
 }
@@ -65,7 +66,8 @@ Eigen::Vector3d read_point(core::MapReader& m, const std::string& key, const Eig
   return m.vec3(key, fallback);
 }
 
-// The two ends of a straight feature, start_m then end_m, over their defaults.
+// The two ends of a straight feature, start_m then end_m, over their defaults (points, or
+// positions along a wall).
 template <class Point>
 void read_ends(core::MapReader& m, Point& start, Point& end) {
   start = read_point(m, "start_m", start);
@@ -188,8 +190,7 @@ void read_equipment(core::MapReader& r, scenes::WarehouseParams& p) {
   read_list<scenes::Walkway>(r, "walkways", "{wall, start_m, end_m, height_m, width_m}", p.walkways, [](core::MapReader& m) {
     scenes::Walkway w;
     w.wall = read_wall(m, w.wall);
-    w.start_m = m.number("start_m", w.start_m);
-    w.end_m = m.number("end_m", w.end_m);
+    read_ends(m, w.start_m, w.end_m);
     w.height_m = m.positive("height_m", w.height_m);
     w.width_m = m.positive("width_m", w.width_m);
     return w;
