@@ -9,12 +9,12 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
-#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <vector>
 
 #include "granary/sim/random.hpp"
+#include "block_schedule.hpp"
 #include "packet_physics.hpp"
 #include "granary/core/units.hpp"
 
@@ -23,14 +23,6 @@ namespace {
 
 using namespace detail;
 
-// The unit of parallel work, and of placement in the scan: four generator blocks, 2048 beams, up
-// to sixteen in a large frame (BlockLayout). Each handoff between threads (taking a block,
-// reading where the one before ends) moves a cache line from the other core, about 230 ns one
-// way on the 2-vCPU machines measured (docs/benchmarks.md), so fewer, larger blocks scale better.
-// A block's arrays (BlockCarver) take about 570 KB at 8192 beams, 140 KB at 2048.
-constexpr std::size_t kBlockBeams = 4 * BeamGenerator::kBlock;
-static_assert(kMaxBlockBeams % kBlockBeams == 0 && kBlockBeams % kPacket == 0 &&
-              kBlockBeams % BeamGenerator::kBlock == 0);
 constexpr int kMaxSubrays = 16;
 
 struct Echo {
@@ -109,7 +101,7 @@ struct BlockHits {
 };
 
 // The thread's buffer for its blocks: their beams (dx dy dz time, ring), hits (nine arrays) and
-// physics. Made on the thread's first block and kept for the next.
+// physics, about 570 KB at 8192 beams. Made on the thread's first block and kept for the next.
 constexpr std::size_t kBlockScratchBytes =
     13 * BlockCarver::bytes_for(kMaxBlockBeams * 4) + BlockCarver::bytes_for(kMaxBlockBeams * 2) + kPhysicsScratchBytes;
 unsigned char* block_scratch() {
@@ -395,106 +387,6 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
   std::memcpy(static_cast<void*>(placer(count)), out, count * sizeof(core::LidarPoint));
 }
 
-// A frame's blocks, in scan order.
-// - The bulk in blocks of 2048 beams, or on several workers of 4096 or 8192: the largest that
-//   still leaves every worker 16 of them. A large frame then hands over between threads a quarter
-//   as often (OS1-128 on two threads: 0.4-2.6 % faster at 8192 than at 2048). One worker hands
-//   nothing over and keeps 2048, a quarter of the arrays in its L2 (at 8192 it was no faster,
-//   in one run 2.3 % slower).
-// - The last workers x that many beams in generator blocks of 512. The thread that takes the last
-//   block keeps the others waiting until it is done; a quarter of the block is a quarter of that
-//   wait (VLP-16, 14 blocks a frame: 4.7 % faster on two threads).
-// Every boundary is a multiple of 512, so the beams, and the scan, are the same whatever the
-// layout, and so whatever the workers.
-struct BlockLayout {
-  static constexpr std::size_t kTailBlock = BeamGenerator::kBlock;
-  static constexpr std::size_t kBlocksPerWorker = 16;
-  std::size_t beams, block, head, big, blocks;  // head: the beams in blocks of `block`, `big` of them
-  BlockLayout(std::size_t beams_in, std::size_t workers) : beams(beams_in), block(kBlockBeams) {
-    while (workers > 1 && 2 * block <= kMaxBlockBeams && beams >= 2 * block * kBlocksPerWorker * workers) block *= 2;
-    head = (beams - std::min(beams, workers * block)) / kTailBlock * kTailBlock;
-    big = (head + block - 1) / block;
-    blocks = big + (beams - head + kTailBlock - 1) / kTailBlock;
-  }
-  std::size_t first(std::size_t b) const { return b < big ? b * block : head + (b - big) * kTailBlock; }
-  std::size_t size(std::size_t b) const {
-    return b < big ? std::min(block, head - first(b)) : std::min(kTailBlock, beams - first(b));
-  }
-};
-
-// Each block's place in the scan: right after the block before it. A block that knows where its
-// predecessor ends when it has counted its own points (on one thread, always) publishes its own
-// end at once and writes its points in place. One that does not writes them into its own slot
-// (from its first beam's first echo on, past every earlier block's place) and waits there to be
-// moved into place by whichever thread first finds its predecessor's end published, itself
-// included. No thread ever waits for another, and every point is written at most twice.
-//
-// Block b's link holds its end and whether block b + 1 waits in its slot: the thread that
-// publishes b's end then checks on b + 1 in the same cache line, and the common path (in place)
-// takes one lock-free read of another thread's line and one exchange on its own.
-class BlockChain {
- public:
-  BlockChain(const BlockLayout& layout, core::LidarPoint* points, std::size_t echoes_per_beam)
-      : layout_(layout), blocks_(layout.blocks), echoes_(echoes_per_beam), points_(points), links_(new Link[blocks_]) {}
-  // Where block b writes its `count` points; `in_place` tells written() which way it went.
-  core::LidarPoint* place(std::size_t b, std::size_t count, bool& in_place) {
-    const std::size_t start = b == 0 ? 0 : links_[b - 1].end.load(std::memory_order_seq_cst);
-    in_place = start != kUnknown;
-    if (!in_place) {
-      links_[b - 1].next_count = count;
-      return points_ + slot(b);
-    }
-    links_[b].end.store(start + count, std::memory_order_seq_cst);
-    return points_ + start;
-  }
-  // Block b's points are written where place() said.
-  void written(std::size_t b, bool in_place) {
-    if (in_place) {
-      settle_from(b + 1);
-      return;
-    }
-    Link& before = links_[b - 1];
-    before.next_state.store(kWaiting, std::memory_order_seq_cst);
-    // Its predecessor may have published its end since place(), and found b still running.
-    if (before.end.load(std::memory_order_seq_cst) != kUnknown) settle_from(b);
-  }
-  // The line place(b) reads: the one before's link, written by another thread.
-  const void* read_by_place(std::size_t b) const { return b == 0 ? nullptr : &links_[b - 1]; }
-  // The points in place, once every block is written.
-  std::size_t size() const { return blocks_ == 0 ? 0 : links_[blocks_ - 1].end.load(std::memory_order_acquire); }
-
- private:
-  static constexpr std::size_t kUnknown = std::numeric_limits<std::size_t>::max();
-  enum State : int { kRunning, kWaiting, kClaimed };
-  struct alignas(64) Link {
-    std::atomic<std::size_t> end{kUnknown};  // this block's end, once known
-    std::atomic<int> next_state{kRunning};   // the next block's
-    std::size_t next_count = 0;              // the next block's points, written before it waits
-  };
-  // Block b - 1's end is published: moves b into place if it is waiting in its slot, then its
-  // successors while they are too. A block still running places itself.
-  void settle_from(std::size_t b) {
-    for (; b < blocks_; ++b) {
-      Link& before = links_[b - 1];
-      // A plain load first: the exchange that published b - 1's end already ordered it.
-      if (before.next_state.load(std::memory_order_seq_cst) != kWaiting) return;
-      int expected = kWaiting;
-      if (!before.next_state.compare_exchange_strong(expected, kClaimed, std::memory_order_seq_cst)) return;
-      const std::size_t start = before.end.load(std::memory_order_acquire);
-      if (start != slot(b)) {
-        std::memmove(static_cast<void*>(points_ + start), points_ + slot(b),
-                     before.next_count * sizeof(core::LidarPoint));
-      }
-      links_[b].end.store(start + before.next_count, std::memory_order_seq_cst);
-    }
-  }
-  std::size_t slot(std::size_t b) const { return layout_.first(b) * echoes_; }
-  const BlockLayout& layout_;
-  std::size_t blocks_, echoes_;
-  core::LidarPoint* points_;
-  std::unique_ptr<Link[]> links_;
-};
-
 }  // namespace
 
 bool avx512_available() { return avx512_path_available(); }
@@ -548,19 +440,9 @@ void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/,
   std::atomic<std::size_t> next_block{0};
   tbb::parallel_for(tbb::blocked_range<int>(0, workers, 1), [&](const tbb::blocked_range<int>&) {
     for (std::size_t b = next_block.fetch_add(1); b < layout.blocks; b = next_block.fetch_add(1)) {
-      struct Context {
-        BlockChain* chain;
-        std::size_t block;
-        bool in_place;
-      } context{&chain, b, false};
-      const BlockPlacer placer{[](void* c, std::size_t count) {
-                                 auto* x = static_cast<Context*>(c);
-                                 core::LidarPoint* at = x->chain->place(x->block, count, x->in_place);
-                                 return reinterpret_cast<unsigned char*>(at);
-                               },
-                               &context, chain.read_by_place(b)};
-      trace_block(caster, gen, request, s, layout.first(b), layout.size(b), placer);
-      chain.written(b, context.in_place);
+      BlockTurn turn(chain, b);
+      trace_block(caster, gen, request, s, layout.first(b), layout.size(b), turn.placer());
+      turn.done();
     }
   }, tbb::simple_partitioner());
   const std::size_t size = chain.size();
