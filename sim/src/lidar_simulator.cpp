@@ -15,7 +15,7 @@
 
 #include "granary/sim/random.hpp"
 #include "block_schedule.hpp"
-#include "packet_physics.hpp"
+#include "return_physics.hpp"
 #include "granary/core/units.hpp"
 
 namespace granary::sim {
@@ -67,7 +67,7 @@ int combine_subrays(const ScanSetup& s, const float* range, const int* face, con
     double sum = 0.0;
     for (int j = begin; j < end; ++j) {
       const int i = order[j];
-      const double power = reflectivity_of(s, face[i]) * cosi[i] / (range[i] * range[i]);
+      const double power = echo_signal(s, face[i], cosi[i]) / (range[i] * range[i]);
       if (power > best) best = power, strongest = i;
       sum += range[i];
     }
@@ -351,20 +351,8 @@ void trace_block(const RayCaster& caster, const BeamGenerator& gen, const ScanRe
           pt.label = kDustLabel;
           pt.plane_id = -1;
         } else {
-          const float rho = reflectivity_of(s, e.face);
-          const float signal = rho * e.cos_incidence;
-          const float r_max_sq = std::min(s.max_range_sq_per_signal * signal, s.cap_sq);
-          const float r_sq = range * range;
-          if (r_sq > r_max_sq) continue;
-          if (p.dropout) {
-            // Margin (r_max / r)^2 >= 1; no draw beyond kDropoutMarginLimit.
-            if (dropout_threshold_applies(r_max_sq, r_sq) &&
-                uniform01f_from_bits(counter_bits(s.seed, base + kDropout + j)) < half_power(r_max_sq / r_sq)) {
-              continue;
-            }
-          }
-          if (s.noisy) range += (s.sigma0 + s.sigma_per_m * range) * fast_normalf(s.seed, base + kNoise + j, s.normal_pairs);
-          if (range < s.min_range || range > s.cap) continue;
+          const float signal = echo_signal(s, e.face, e.cos_incidence);
+          if (!surface_echo_returns(s, signal, base + j, range)) continue;
           pt.intensity = 100.0f * signal;
           pt.label = s.faces[e.face].label();
           pt.plane_id = s.faces[e.face].plane_id();
@@ -423,6 +411,7 @@ void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/,
   s.cone_sin = static_cast<float>(std::sin(p.beam_divergence_rad / 2));
   s.jitter = p.angular_jitter_sigma_rad > 0;
   s.dust = p.dust_rate_per_m > 0;
+  s.dropout = p.dropout;
   s.echoes_per_beam = (s.subrays > 1 || s.dust) ? p.max_returns : 1;
   s.single_echo = s.subrays == 1 && !s.dust;
   s.packet_points =

@@ -68,6 +68,7 @@ struct ScanSetup {
   bool jitter;
   float jitter_sigma;  // rad
   bool dust;
+  bool dropout;  // physics->dropout, one load away in the echo loops instead of two
   bool noisy;
   float sigma0, sigma_per_m;  // range noise sigma(r) = sigma0 + sigma_per_m * r
   int echoes_per_beam;  // output slots per beam

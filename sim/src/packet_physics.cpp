@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstddef>
 
-#include "granary/sim/random.hpp"
-#include "packet_physics.hpp"
+#include "granary/core/lidar_point.hpp"
+#include "return_physics.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -23,9 +23,8 @@ struct BlockReturns {
   int* advance;  // 1: the beam returns a point
 };
 
-// The physics of one packet of the block, lanes [at, at + 16).
+// The physics of one packet of the block, lanes [at, at + 16): return_physics.hpp's, lane by lane.
 void packet_physics(const ScanSetup& s, const PacketLanes& block, int at, const BlockReturns& out) {
-  const LidarPhysics& p = *s.physics;
   const int n = std::min(kPacket, block.n - at);
   float* range = out.range + at;
   float* signal = out.signal + at;
@@ -40,22 +39,13 @@ void packet_physics(const ScanSetup& s, const PacketLanes& block, int at, const 
     range[k] = 0.0f;
     advance[k] = 0;
     face[k] = block.geom_id[at + k] == kNoHit ? 0 : static_cast<int>(block.prim_id[at + k]);
-    signal[k] = reflectivity_of(s, face[k]) * cosine[k];
+    signal[k] = echo_signal(s, face[k], cosine[k]);
   }
   for (int k = 0; k < n; ++k) {
     if (block.geom_id[at + k] == kNoHit) continue;
     float r = block.tfar[at + k];
-    const float r_max_sq = std::min(s.max_range_sq_per_signal * signal[k], s.cap_sq);
-    const float r_sq = r * r;
-    if (r_sq > r_max_sq) continue;
-    const std::uint64_t base = (block.first + at + k) * kSlots;
-    if (p.dropout && dropout_threshold_applies(r_max_sq, r_sq) &&
-        uniform01f_from_bits(counter_bits(s.seed, base + kDropout)) < half_power(r_max_sq / r_sq)) {
-      continue;
-    }
-    if (s.noisy) r += (s.sigma0 + s.sigma_per_m * r) * fast_normalf(s.seed, base + kNoise, s.normal_pairs);
+    advance[k] = surface_echo_returns(s, signal[k], (block.first + at + k) * kSlots, r);
     range[k] = r;
-    advance[k] = !(r < s.min_range || r > s.cap);
   }
 }
 

@@ -1,8 +1,12 @@
 // The single-echo packet path on AVX-512: the sixteen lanes of an Embree packet at once. Every
-// step is the portable path's (packet_physics.cpp) in the same order and precision, lane-wise:
-// face records and normal quantiles by gathers, the counter-based draws by 64-bit multiplies
-// (AVX512DQ), the two outermost quantile cells (1 draw in 2048) by the same scalar function.
-// Like the whole library this file is built with -ffp-contract=off: no multiply-add is fused.
+// step mirrors the scalar definition of a return's physics (return_physics.hpp, which the portable
+// path packet_physics.cpp calls) in the same order and precision, lane-wise: face records and
+// normal quantiles by gathers, the counter-based draws by 64-bit multiplies (AVX512DQ), the two
+// outermost quantile cells (1 draw in 2048) by the same scalar function. This file, built for
+// AVX-512, cannot include that header (packet_kernel.hpp says why), so each mirrored step names
+// the function it mirrors and TheAvx512AndPortablePathsGiveTheSameCloud holds the two to the same
+// cloud bit for bit. Like the whole library it is built with -ffp-contract=off: no multiply-add
+// is fused.
 #include <immintrin.h>
 
 #include <cstddef>
@@ -96,7 +100,7 @@ inline __m512 normal16(const Bits16& b, const float* pairs) {
   return q;
 }
 
-// packet_physics.hpp's half_power of sixteen margins in [1, 40].
+// return_physics.hpp's half_power of sixteen margins in [1, 40].
 inline __m512 half_power16(__m512 margin) {
   using namespace half_power_terms;
   const __m512 whole = _mm512_roundscale_ps(margin, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
@@ -137,7 +141,8 @@ struct PacketState {
 static_assert(sizeof(PacketState) <= 8);  // kPhysicsScratchBytes' eight bytes a packet
 
 // Stage 1: the face hit, cos(incidence), signal and reach; the lanes in reach and those whose
-// margin puts them at risk of dropout. Keeps the faces' records for stage 3.
+// margin puts them at risk of dropout (return_physics.hpp: cos_incidence, echo_signal, then
+// surface_echo_returns' reach and dropout_threshold_applies). Keeps the faces' records for stage 3.
 inline PacketState reach(const ScanSetup& s, const PacketLanes& in, int at, float* signal_out, float* r_max_sq_out,
                          int* face_word_out) {
   const int n = in.n - at;
@@ -148,7 +153,7 @@ inline PacketState reach(const ScanSetup& s, const PacketLanes& in, int at, floa
   const __m512i face = _mm512_maskz_mov_epi32(st.hit, _mm512_loadu_si512(in.prim_id + at));
   const __m512i face_word = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), st.hit, face, s.faces, 4);
   const __m512i label = label_of(face_word);
-  // cos(incidence) from Embree's normal, as cos_incidence() in packet_physics.hpp.
+  // cos(incidence) from Embree's normal, as return_physics.hpp's cos_incidence().
   const __m512 nx = _mm512_loadu_ps(in.ng_x + at), ny = _mm512_loadu_ps(in.ng_y + at), nz = _mm512_loadu_ps(in.ng_z + at);
   const __m512 norm = _mm512_sqrt_ps(
       _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(nx, nx), _mm512_mul_ps(ny, ny)), _mm512_mul_ps(nz, nz)));
@@ -175,13 +180,13 @@ inline PacketState reach(const ScanSetup& s, const PacketLanes& in, int at, floa
   return st;
 }
 
-// Stage 2: dropout and range noise, from the beams' counter-based draws; the lanes that return.
+// Stage 2: dropout and range noise, from the beams' counter-based draws; the lanes that return
+// (the rest of return_physics.hpp's surface_echo_returns: dropout, noise, range gate).
 inline void draw(const ScanSetup& s, const PacketLanes& in, int at, const float* r_max_sq, PacketState& st,
                  float* range_out) {
-  const LidarPhysics& p = *s.physics;
   __m512 r = _mm512_loadu_ps(in.tfar + at);
   const std::uint64_t first_beam = in.first + static_cast<std::uint64_t>(at);
-  if (p.dropout && st.at_risk) {
+  if (s.dropout && st.at_risk) {
     // Margins of lanes not at risk may be anything; clamped so their (unused) power is finite.
     const __m512 margin = _mm512_min_ps(
         _mm512_max_ps(_mm512_div_ps(_mm512_load_ps(r_max_sq), _mm512_mul_ps(r, r)), _mm512_set1_ps(1.0f)),
