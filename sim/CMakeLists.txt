@@ -6,6 +6,7 @@ configure_file(src/lidar_catalogue_yaml.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/lidar
 
 add_library(granary_sim
   src/embree_scene.cpp
+  src/general_echo_path.cpp
   src/lidar_catalogue.cpp
   src/block_schedule.cpp
   src/lidar_model.cpp
