@@ -5,10 +5,14 @@ file(READ ${GRANARY_LIDAR_CATALOGUE} GRANARY_LIDAR_CATALOGUE_YAML)
 configure_file(src/lidar_catalogue_yaml.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/lidar_catalogue_yaml.cpp @ONLY)
 
 add_library(granary_sim
+  src/beam_generator.cpp
+  src/beam_generator_risley.cpp
+  src/beam_generator_spinning.cpp
+  src/beam_generator_table.cpp
+  src/block_schedule.cpp
   src/embree_scene.cpp
   src/general_echo_path.cpp
   src/lidar_catalogue.cpp
-  src/block_schedule.cpp
   src/lidar_model.cpp
   src/lidar_simulator.cpp
   src/packet_physics.cpp

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -84,13 +85,22 @@ struct AzimuthWindow {
   bool contains(double azimuth_rad) const;
 };
 
+namespace detail {
+class PatternBeams;
+}
+
 // Generates the beams of a scan by index, in scan order, cheaply enough to be called inside the
 // ray-casting loop: per-column tables for spinning sensors, per-block prism rotations for Risley.
+// Each pattern has its own generator (sim/src/beam_generator_*.cpp); this is what they share. The
+// model must outlive the generator.
 class BeamGenerator {
  public:
   // `vectorised`: the spinning columns and the Risley deflections and directions on AVX-512
   // where the CPU has it (the same floats as without; false is for the test that shows it).
   explicit BeamGenerator(const LidarModel& model, const AzimuthWindow& window = {}, bool vectorised = true);
+  ~BeamGenerator();
+  BeamGenerator(BeamGenerator&&) noexcept;
+  BeamGenerator& operator=(BeamGenerator&&) noexcept;
   // Beams are generated in blocks of kBlock from multiples of kBlock (the simulator's unit of
   // parallel work is four of them), so that a beam never depends on the thread count.
   static constexpr std::size_t kBlock = 512;
@@ -100,21 +110,8 @@ class BeamGenerator {
                 std::uint16_t* ring) const;
 
  private:
-  const LidarModel* model_;
+  std::unique_ptr<const detail::PatternBeams> pattern_;
   std::size_t size_ = 0;
-  bool avx512_ = false;
-  // spinning
-  std::vector<int> columns_;  // the columns in the window; empty for the full circle: every column
-  std::vector<float> laser_cos_, laser_sin_;
-  std::vector<std::uint16_t> laser_ring_;
-  // risley
-  std::size_t emitters_ = 1;
-  std::vector<double> emitter_x_, emitter_y_;  // the emitters' offsets (rad), for pass 1
-  double shot_dt_s_ = 0.0;
-  double dev1_ = 0.0, dev2_ = 0.0;
-  Eigen::Vector2d step1_ = Eigen::Vector2d::UnitX(), step2_ = Eigen::Vector2d::UnitX();  // per shot
-  // table
-  std::vector<std::size_t> table_index_;
 };
 
 // All beams of a scan (the generator's output as a vector), for tests and tools.
