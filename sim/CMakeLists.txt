@@ -3,9 +3,14 @@ granary_embed_text(src/lidar_catalogue_yaml.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/l
                    GRANARY_LIDAR_CATALOGUE_YAML ${CMAKE_CURRENT_SOURCE_DIR}/catalogue/lidars.yaml)
 
 add_library(granary_sim
-  src/embree_scene.cpp
-  src/lidar_catalogue.cpp
+  src/beam_generator.cpp
+  src/beam_generator_risley.cpp
+  src/beam_generator_spinning.cpp
+  src/beam_generator_table.cpp
   src/block_schedule.cpp
+  src/embree_scene.cpp
+  src/general_echo_path.cpp
+  src/lidar_catalogue.cpp
   src/lidar_model.cpp
   src/lidar_simulator.cpp
   src/packet_physics.cpp

@@ -35,7 +35,8 @@ void BlockChain::settle_from(std::size_t b) {
     if (!before.next_state.compare_exchange_strong(expected, kClaimed, std::memory_order_seq_cst)) return;
     const std::size_t start = before.end.load(std::memory_order_acquire);
     if (start != slot(b)) {
-      std::memmove(static_cast<void*>(points_ + start), points_ + slot(b), before.next_count * sizeof(core::LidarPoint));
+      std::memmove(static_cast<void*>(points_ + start), points_ + slot(b),
+                   before.next_count * sizeof(core::LidarPoint));
     }
     links_[b].end.store(start + before.next_count, std::memory_order_seq_cst);
   }
