@@ -83,3 +83,7 @@ foreach(binary registration_tests metrics_tests)
   add_test(NAME ${binary}_load_no_embree
            COMMAND sh -c "ldd \"$<TARGET_FILE:${binary}>\" > \"$<TARGET_FILE:${binary}>.ldd\" && ! grep -i embree \"$<TARGET_FILE:${binary}>.ldd\"")
 endforeach()
+# One concept a file and a function (docs/conventions.md#sizes-and-format).
+add_test(NAME sizes_hold COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-sizes)
+add_test(NAME sizes_check_catches_long_files_and_functions
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_sizes_test.sh ${PROJECT_SOURCE_DIR}/scripts/check-sizes)
