@@ -12,13 +12,13 @@
 
 #include "cloud_argument.hpp"
 #include "command.hpp"
-#include "granary/experiment/cloud_report.hpp"
 #include "granary/core/cloud_file.hpp"
-#include "granary/experiment/cloud_registration.hpp"
-#include "granary/metrics/cloud_evaluation.hpp"
 #include "granary/core/config_error.hpp"
+#include "granary/experiment/cloud_registration.hpp"
+#include "granary/experiment/cloud_report.hpp"
 #include "granary/experiment/report.hpp"
 #include "granary/experiment/top_view.hpp"
+#include "granary/metrics/cloud_evaluation.hpp"
 
 namespace granary::apps {
 namespace {

@@ -8,12 +8,12 @@
 
 #include "cloud_argument.hpp"
 #include "command.hpp"
-#include "granary/experiment/cloud_registration.hpp"
 #include "granary/core/config_error.hpp"
-#include "granary/experiment/extrinsics.hpp"
-#include "granary/experiment/pipeline_config.hpp"
 #include "granary/core/motion.hpp"
 #include "granary/core/pose.hpp"
+#include "granary/experiment/cloud_registration.hpp"
+#include "granary/experiment/extrinsics.hpp"
+#include "granary/experiment/pipeline_config.hpp"
 
 namespace granary::apps {
 namespace {
@@ -42,7 +42,8 @@ int run(const RegisterOptions& options) {
     motion.velocity_mps = Eigen::Vector3d(options.velocity_mps[0], options.velocity_mps[1], options.velocity_mps[2]);
   }
   if (!motion.velocity_mps.allFinite()) throw core::ConfigError("--velocity-mps", 0, "", "expected finite numbers");
-  if (!std::isfinite(options.yaw_rate_deg_s)) throw core::ConfigError("--yaw-rate-deg-s", 0, "", "expected a finite number");
+  if (!std::isfinite(options.yaw_rate_deg_s))
+    throw core::ConfigError("--yaw-rate-deg-s", 0, "", "expected a finite number");
   motion.yaw_rate_radps = core::deg_to_rad(options.yaw_rate_deg_s);
   const experiment::CloudRegistrationOutcome outcome =
       experiment::register_clouds(clouds, initial, options.init, config, {}, motion);
@@ -57,7 +58,8 @@ int run(const RegisterOptions& options) {
 
 Command add_register_command(CLI::App& app) {
   auto options = std::make_shared<RegisterOptions>();
-  CLI::App* cmd = app.add_subcommand("register", "register your own clouds (no truth): estimated extrinsics, URDF, tf2, merged cloud");
+  CLI::App* cmd = app.add_subcommand(
+      "register", "register your own clouds (no truth): estimated extrinsics, URDF, tf2, merged cloud");
   cmd->add_option("--cloud", options->clouds, "a sensor's cloud, NAME=FILE.pcd|ply (at least two)")->required();
   cmd->add_option("--init", options->init,
                   "coarse extrinsics YAML (T_base_sensor per NAME; may be omitted for two roughly aligned clouds)");

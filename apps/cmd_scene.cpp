@@ -7,9 +7,9 @@
 
 #include "command.hpp"
 #include "granary/core/config_error.hpp"
-#include "granary/scenes/scene_yaml.hpp"
 #include "granary/scenes/mesh_file.hpp"
 #include "granary/scenes/scene_spec.hpp"
+#include "granary/scenes/scene_yaml.hpp"
 #include "granary/sim/render.hpp"
 
 namespace granary::apps {
@@ -93,7 +93,8 @@ int info(const SceneOptions& o) {
   const bool loaded = spec.kind == scenes::SceneSpec::Kind::kMeshFile;
   const char* fate = loaded ? " (removed)" : "";
   std::cout << "problems:\n"
-            << "  NaN vertices:       " << d.nan_vertices << (d.nan_faces ? " (" + std::to_string(d.nan_faces) + " faces removed)" : "") << "\n"
+            << "  NaN vertices:       " << d.nan_vertices
+            << (d.nan_faces ? " (" + std::to_string(d.nan_faces) + " faces removed)" : "") << "\n"
             << "  degenerate faces:   " << d.degenerate_faces << fate << "\n"
             << "  duplicate faces:    " << d.duplicate_faces << fate << "\n"
             << "  open edges:         " << d.open_edges << "\n"
@@ -103,10 +104,14 @@ int info(const SceneOptions& o) {
 
 int render(const SceneOptions& o) {
   sim::RenderSettings settings;
-  if (o.view == "top") settings.view = sim::View::kTop;
-  else if (o.view == "side") settings.view = sim::View::kSide;
-  else if (o.view == "iso") settings.view = sim::View::kIso;
-  else throw core::ConfigError("--view", 0, "", "expected top, side or iso, got '" + o.view + "'");
+  if (o.view == "top")
+    settings.view = sim::View::kTop;
+  else if (o.view == "side")
+    settings.view = sim::View::kSide;
+  else if (o.view == "iso")
+    settings.view = sim::View::kIso;
+  else
+    throw core::ConfigError("--view", 0, "", "expected top, side or iso, got '" + o.view + "'");
   if (o.width_px < 16 || o.width_px > 8192 || o.height_px < 16 || o.height_px > 8192) {
     throw core::ConfigError("--size", 0, "", "expected a width and height in [16, 8192] pixels");
   }

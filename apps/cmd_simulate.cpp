@@ -49,9 +49,9 @@ int simulate(const SimulateOptions& options) {
     init.sensors.push_back({s.mount.name, s.T_base_sensor_init});
   }
   experiment::write_extrinsics_yaml((fs::path(options.out) / "extrinsics_gt.yaml").string(), gt,
-                              "granary: true T_base_sensor of the simulated rig");
+                                    "granary: true T_base_sensor of the simulated rig");
   experiment::write_extrinsics_yaml((fs::path(options.out) / "extrinsics_init.yaml").string(), init,
-                              "granary: initial T_base_sensor (truth perturbed: the mechanical measurement)");
+                                    "granary: initial T_base_sensor (truth perturbed: the mechanical measurement)");
   std::cout << "simulated in " << ms << " ms; wrote " << options.out << "/clouds/*.pcd, " << options.out
             << "/extrinsics_{gt,init}.yaml\n";
   return kExitOk;
@@ -61,7 +61,8 @@ int simulate(const SimulateOptions& options) {
 
 Command add_simulate_command(CLI::App& app) {
   auto options = std::make_shared<SimulateOptions>();
-  CLI::App* cmd = app.add_subcommand("simulate", "simulate an experiment's rig: clouds and extrinsics, no registration");
+  CLI::App* cmd =
+      app.add_subcommand("simulate", "simulate an experiment's rig: clouds and extrinsics, no registration");
   cmd->add_option("experiment", options->experiment, "experiment YAML")->required();
   cmd->add_option("--out", options->out, "output directory")->required();
   cmd->add_option("--seed", options->seed, "override the experiment's seed");

@@ -101,7 +101,8 @@ Command add_sweep_command(CLI::App& app) {
   cmd->add_option("spec", a->spec, "sweep spec YAML")->required();
   cmd->add_option("--out", a->out, "output directory (holds results.sqlite)")->required();
   cmd->add_option("--jobs", a->jobs, "trials run at once")->capture_default_str();
-  cmd->add_option("--shard", a->shard, "run slice I of N (1-based), for a scheduler's job array")->capture_default_str();
+  cmd->add_option("--shard", a->shard, "run slice I of N (1-based), for a scheduler's job array")
+      ->capture_default_str();
   cmd->add_flag("--resume", a->resume, "complete an interrupted sweep: run only the missing trials");
   cmd->add_flag("--quiet", a->quiet, "no progress bar");
   return {cmd, [a] { return run_sweep(*a); }};
@@ -117,10 +118,13 @@ Command add_merge_command(CLI::App& app) {
 
 Command add_summarize_command(CLI::App& app) {
   auto a = std::make_shared<SummarizeArgs>();
-  CLI::App* cmd = app.add_subcommand("summarize", "per cell median / p90 / max errors, success rate; CSV, Markdown, plots");
+  CLI::App* cmd =
+      app.add_subcommand("summarize", "per cell median / p90 / max errors, success rate; CSV, Markdown, plots");
   cmd->add_option("dir", a->dir, "sweep output directory")->required();
-  cmd->add_option("--success-rotation-deg", a->max_rotation_deg, "success: rotation error below")->capture_default_str();
-  cmd->add_option("--success-translation-m", a->max_translation_m, "success: translation error below")->capture_default_str();
+  cmd->add_option("--success-rotation-deg", a->max_rotation_deg, "success: rotation error below")
+      ->capture_default_str();
+  cmd->add_option("--success-translation-m", a->max_translation_m, "success: translation error below")
+      ->capture_default_str();
   return {cmd, [a] { return run_summarize(*a); }};
 }
 

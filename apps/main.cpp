@@ -16,15 +16,9 @@ int main(int argc, char** argv) {
   CLI::App app{"granary: multi-LiDAR extrinsic registration, simulated in grain warehouses and scored against truth"};
   app.require_subcommand(1);
   const std::vector<Command> commands = {
-      add_run_command(app),
-      add_register_command(app),
-      add_sweep_command(app),
-      add_merge_command(app),
-      add_summarize_command(app),
-      add_check_command(app),
-      add_simulate_command(app),
-      add_evaluate_command(app),
-      add_scene_command(app),
+      add_run_command(app),      add_register_command(app),  add_sweep_command(app),
+      add_merge_command(app),    add_summarize_command(app), add_check_command(app),
+      add_simulate_command(app), add_evaluate_command(app),  add_scene_command(app),
   };
 
   try {

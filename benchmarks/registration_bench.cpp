@@ -35,12 +35,12 @@ void BM_Register(benchmark::State& state, registration::Method method, const std
 
 }  // namespace
 
-#define GRANARY_REGISTER_BENCH(method, tag)                                                              \
-  BENCHMARK_CAPTURE(BM_Register, tag##_front, registration::Method::method, std::string("front"))     \
-      ->Unit(benchmark::kMillisecond)                                                                   \
-      ->UseRealTime();                                                                                  \
-  BENCHMARK_CAPTURE(BM_Register, tag##_rear, registration::Method::method, std::string("rear"))       \
-      ->Unit(benchmark::kMillisecond)                                                                   \
+#define GRANARY_REGISTER_BENCH(method, tag)                                                       \
+  BENCHMARK_CAPTURE(BM_Register, tag##_front, registration::Method::method, std::string("front")) \
+      ->Unit(benchmark::kMillisecond)                                                             \
+      ->UseRealTime();                                                                            \
+  BENCHMARK_CAPTURE(BM_Register, tag##_rear, registration::Method::method, std::string("rear"))   \
+      ->Unit(benchmark::kMillisecond)                                                             \
       ->UseRealTime();
 
 GRANARY_REGISTER_BENCH(kIcp, icp)

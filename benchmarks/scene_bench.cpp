@@ -2,8 +2,8 @@
 // 60 x 30 m hall with every kind of equipment: the issue asks for well under a second.
 #include <benchmark/benchmark.h>
 
-#include "granary/scenes/scene_yaml.hpp"
 #include "granary/scenes/scene_spec.hpp"
+#include "granary/scenes/scene_yaml.hpp"
 #include "granary/sim/embree_scene.hpp"
 
 namespace {
@@ -44,8 +44,7 @@ BENCHMARK(BM_BuildHall60x30WithEquipment)->Unit(benchmark::kMillisecond);
 
 const bool registered = [] {
   for (const auto& name : scenes::preset_names()) {
-    benchmark::RegisterBenchmark(("BM_BuildScene/" + name).c_str(), BM_BuildScene, name)
-        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_BuildScene/" + name).c_str(), BM_BuildScene, name)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_BuildSceneAndBvh/" + name).c_str(), BM_BuildSceneAndBvh, name)
         ->Unit(benchmark::kMillisecond);
   }

@@ -144,7 +144,8 @@ void trace_bare(const Rays& r, Api api, std::vector<float>& range, std::vector<u
         for (std::size_t first = begin; first < end; first += 16) {
           fill<16>(rh, r, first, valid);
           rtcIntersect16(valid, scene, &context, &rh);
-          for (std::size_t k = 0; k < 16 && first + k < end; ++k) range[first + k] = rh.ray.tfar[k], prim[first + k] = rh.hit.primID[k];
+          for (std::size_t k = 0; k < 16 && first + k < end; ++k)
+            range[first + k] = rh.ray.tfar[k], prim[first + k] = rh.hit.primID[k];
         }
       } else if (api == Api::k8) {
         alignas(32) RTCRayHit8 rh;
@@ -153,7 +154,8 @@ void trace_bare(const Rays& r, Api api, std::vector<float>& range, std::vector<u
         for (std::size_t first = begin; first < end; first += 8) {
           fill<8>(rh, r, first, valid);
           rtcIntersect8(valid, scene, &context, &rh);
-          for (std::size_t k = 0; k < 8 && first + k < end; ++k) range[first + k] = rh.ray.tfar[k], prim[first + k] = rh.hit.primID[k];
+          for (std::size_t k = 0; k < 8 && first + k < end; ++k)
+            range[first + k] = rh.ray.tfar[k], prim[first + k] = rh.hit.primID[k];
         }
       } else {
         RTCRayHit rh[512];
@@ -197,9 +199,9 @@ void BM_BuildScene(benchmark::State& state) {
 
 }  // namespace
 
-#define GRANARY_SENSOR(label, name)                                                                         \
-  BENCHMARK_CAPTURE(BM_Simulate, label, std::string(name))->Unit(benchmark::kMillisecond)->UseRealTime(); \
-  BENCHMARK_CAPTURE(BM_BareEmbree, label, std::string(name))->Unit(benchmark::kMillisecond)->UseRealTime(); \
+#define GRANARY_SENSOR(label, name)                                                                                \
+  BENCHMARK_CAPTURE(BM_Simulate, label, std::string(name))->Unit(benchmark::kMillisecond)->UseRealTime();          \
+  BENCHMARK_CAPTURE(BM_BareEmbree, label, std::string(name))->Unit(benchmark::kMillisecond)->UseRealTime();        \
   BENCHMARK_CAPTURE(BM_SimulateNoPhysics, label, std::string(name))->Unit(benchmark::kMillisecond)->UseRealTime(); \
   BENCHMARK_CAPTURE(BM_SimulatePortable, label, std::string(name))->Unit(benchmark::kMillisecond)->UseRealTime();
 GRANARY_SENSOR(vlp16, "vlp16")
@@ -208,10 +210,18 @@ GRANARY_SENSOR(avia, "livox_avia")
 GRANARY_SENSOR(livox_mid70, "livox_mid70")
 #undef GRANARY_SENSOR
 
-BENCHMARK_CAPTURE(BM_EmbreeApi, os1_128/rtcIntersect1, std::string("os1_128"), Api::k1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_EmbreeApi, os1_128/rtcIntersect8, std::string("os1_128"), Api::k8)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_EmbreeApi, os1_128/rtcIntersect16, std::string("os1_128"), Api::k16)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_EmbreeApi, os1_128/rtcIntersect1M, std::string("os1_128"), Api::k1M)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_EmbreeApi, os1_128 / rtcIntersect1, std::string("os1_128"), Api::k1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_EmbreeApi, os1_128 / rtcIntersect8, std::string("os1_128"), Api::k8)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_EmbreeApi, os1_128 / rtcIntersect16, std::string("os1_128"), Api::k16)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_EmbreeApi, os1_128 / rtcIntersect1M, std::string("os1_128"), Api::k1M)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_BuildScene)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -17,8 +17,7 @@ inline std::filesystem::path unique_temp_path(const std::string& stem, const std
   for (char& c : safe) {
     if (c == '/') c = '_';
   }
-  return std::filesystem::temp_directory_path() /
-         (stem + "_" + safe + "_" + std::to_string(::getpid()) + extension);
+  return std::filesystem::temp_directory_path() / (stem + "_" + safe + "_" + std::to_string(::getpid()) + extension);
 }
 
 }  // namespace granary::testing

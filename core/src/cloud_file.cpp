@@ -61,15 +61,24 @@ double field_value(const std::uint8_t* row, const pcl::PCLPointField& f) {
     return static_cast<double>(v);
   };
   switch (f.datatype) {
-    case pcl::PCLPointField::INT8: return read(std::int8_t{});
-    case pcl::PCLPointField::UINT8: return read(std::uint8_t{});
-    case pcl::PCLPointField::INT16: return read(std::int16_t{});
-    case pcl::PCLPointField::UINT16: return read(std::uint16_t{});
-    case pcl::PCLPointField::INT32: return read(std::int32_t{});
-    case pcl::PCLPointField::UINT32: return read(std::uint32_t{});
-    case pcl::PCLPointField::FLOAT32: return read(float{});
-    case pcl::PCLPointField::FLOAT64: return read(double{});
-    default: return std::numeric_limits<double>::quiet_NaN();
+    case pcl::PCLPointField::INT8:
+      return read(std::int8_t{});
+    case pcl::PCLPointField::UINT8:
+      return read(std::uint8_t{});
+    case pcl::PCLPointField::INT16:
+      return read(std::int16_t{});
+    case pcl::PCLPointField::UINT16:
+      return read(std::uint16_t{});
+    case pcl::PCLPointField::INT32:
+      return read(std::int32_t{});
+    case pcl::PCLPointField::UINT32:
+      return read(std::uint32_t{});
+    case pcl::PCLPointField::FLOAT32:
+      return read(float{});
+    case pcl::PCLPointField::FLOAT64:
+      return read(double{});
+    default:
+      return std::numeric_limits<double>::quiet_NaN();
   }
 }
 
@@ -77,7 +86,8 @@ double field_value(const std::uint8_t* row, const pcl::PCLPointField& f) {
 pcl::PCLPointCloud2 read_cloud_file(const std::string& path) {
   if (!fs::is_regular_file(path)) throw ConfigError(path, 0, "", "cannot open the cloud file");
   const std::string ext = lower_extension(path);
-  if (ext != ".pcd" && ext != ".ply") throw ConfigError(path, 0, "", "expected a .pcd or .ply cloud, got '" + ext + "'");
+  if (ext != ".pcd" && ext != ".ply")
+    throw ConfigError(path, 0, "", "expected a .pcd or .ply cloud, got '" + ext + "'");
   check_header(path, ext);
   pcl::PCLPointCloud2 raw;
   const int status = ext == ".pcd" ? pcl::PCDReader().read(path, raw) : pcl::PLYReader().read(path, raw);
@@ -132,7 +142,6 @@ Cloud::Ptr load_cloud(const std::string& path) {
   if (cloud->empty()) throw ConfigError(path, 0, "", "expected points with finite x, y, z; the cloud has none");
   return cloud;
 }
-
 
 void write_scan_pcd(const std::string& path, const Scan& scan) {
   if (scan.empty()) {

@@ -61,7 +61,8 @@ double MapReader::positive(const std::string& key, double fallback) {
 
 double MapReader::non_negative(const std::string& key, double fallback) {
   const double v = number(key, fallback);
-  if (!(v >= 0.0)) fail(key, "expected a non-negative number, got " + (has(key) ? shown(node_[key]) : std::to_string(v)));
+  if (!(v >= 0.0))
+    fail(key, "expected a non-negative number, got " + (has(key) ? shown(node_[key]) : std::to_string(v)));
   return v;
 }
 
@@ -69,8 +70,7 @@ int MapReader::integer(const std::string& key, int fallback, int min_value) {
   const YAML::Node n = node(key);
   if (!n) return fallback;
   long long value = 0;
-  if (!n.IsScalar() || !YAML::convert<long long>::decode(n, value) || value < min_value ||
-      value > 2147483647LL) {
+  if (!n.IsScalar() || !YAML::convert<long long>::decode(n, value) || value < min_value || value > 2147483647LL) {
     fail(key, "expected an integer >= " + std::to_string(min_value) + ", got " + shown(n));
   }
   return static_cast<int>(value);

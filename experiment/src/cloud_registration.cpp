@@ -29,12 +29,15 @@ void load_sensors(const std::vector<CloudInput>& clouds, const std::optional<Ext
   out.initial.base_frame = initial ? initial->base_frame : clouds.front().name;
   for (const auto& c : clouds) {
     for (const auto& s : out.sensors) {
-      if (s.name == c.name) throw core::ConfigError("--cloud", 0, "", "expected unique sensor names, got '" + c.name + "' twice");
+      if (s.name == c.name)
+        throw core::ConfigError("--cloud", 0, "", "expected unique sensor names, got '" + c.name + "' twice");
     }
     Eigen::Isometry3d T_base_sensor = Eigen::Isometry3d::Identity();
     if (initial) {
       const NamedExtrinsic* e = initial->find(c.name);
-      if (e == nullptr) throw core::ConfigError(initial_source, 0, "sensors." + c.name, "expected the extrinsic of cloud '" + c.name + "'");
+      if (e == nullptr)
+        throw core::ConfigError(initial_source, 0, "sensors." + c.name,
+                                "expected the extrinsic of cloud '" + c.name + "'");
       T_base_sensor = e->T_base_sensor;
     }
     out.sensors.push_back({c.name, load_sensor_cloud(c, out.motion, T_base_sensor), T_base_sensor});
@@ -54,7 +57,8 @@ void score_clouds(const PipelineConfig& config, const metrics::PointToPlaneSetti
     out.point_to_plane.push_back(metrics::pair_point_to_plane_error(*pair, reg.T_target_base_source_base, evaluation));
   }
   out.estimated.base_frame = out.initial.base_frame;
-  out.estimated.sensors.push_back({out.star.reference.sensor, out.sensor(out.star.reference.sensor).T_base_sensor_init});
+  out.estimated.sensors.push_back(
+      {out.star.reference.sensor, out.sensor(out.star.reference.sensor).T_base_sensor_init});
   for (const auto& reg : out.star.registrations) {
     if (reg.method == config.primary_method) out.estimated.sensors.push_back({reg.source, reg.T_base_source});
   }
@@ -64,7 +68,8 @@ void score_clouds(const PipelineConfig& config, const metrics::PointToPlaneSetti
   for (const auto& e : out.estimated.sensors) T_base_est[e.sensor] = e.T_base_sensor;
   out.evaluation_settings.voxel_leaf_m = config.settings.voxel_leaf_m;
   out.evaluation_settings.point_to_plane = evaluation;
-  out.evaluation = metrics::evaluate_clouds(named, T_base_est, out.star.reference.sensor, nullptr, out.evaluation_settings);
+  out.evaluation =
+      metrics::evaluate_clouds(named, T_base_est, out.star.reference.sensor, nullptr, out.evaluation_settings);
 }
 
 }  // namespace
@@ -76,12 +81,14 @@ const registration::SensorCloud& CloudRegistrationOutcome::sensor(const std::str
   throw std::out_of_range("no cloud named '" + name + "'");
 }
 
-CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, const std::optional<Extrinsics>& initial,
-                                         const std::string& initial_source, const PipelineConfig& config,
-                                         const metrics::PointToPlaneSettings& evaluation, const core::BaseMotion& motion) {
+CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds,
+                                         const std::optional<Extrinsics>& initial, const std::string& initial_source,
+                                         const PipelineConfig& config, const metrics::PointToPlaneSettings& evaluation,
+                                         const core::BaseMotion& motion) {
   if (clouds.size() < 2) throw core::ConfigError("--cloud", 0, "", "expected at least two clouds NAME=FILE");
   if (!initial && clouds.size() != 2) {
-    throw core::ConfigError("--init", 0, "", "expected coarse extrinsics for more than two clouds (only a pair may start at identity)");
+    throw core::ConfigError("--init", 0, "",
+                            "expected coarse extrinsics for more than two clouds (only a pair may start at identity)");
   }
   CloudRegistrationOutcome out;
   out.config = config;

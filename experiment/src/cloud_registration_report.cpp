@@ -33,12 +33,14 @@ nlohmann::json cloud_report_json(const CloudRegistrationOutcome& o) {
   j["deskew"] = nlohmann::json();  // null: the scans were registered as given
   if (o.motion.moving()) {
     const Eigen::Vector3d& v = o.motion.velocity_mps;
-    j["deskew"] = {{"velocity_mps", {v.x(), v.y(), v.z()}}, {"yaw_rate_deg_s", core::rad_to_deg(o.motion.yaw_rate_radps)}};
+    j["deskew"] = {{"velocity_mps", {v.x(), v.y(), v.z()}},
+                   {"yaw_rate_deg_s", core::rad_to_deg(o.motion.yaw_rate_radps)}};
   }
   j["base_frame"] = o.initial.base_frame;
   j["sensors"] = nlohmann::json::array();
   for (const auto& s : o.sensors) {
-    j["sensors"].push_back({{"name", s.name}, {"points", s.cloud->size()}, {"T_base_sensor_init", pose_json(s.T_base_sensor_init)}});
+    j["sensors"].push_back(
+        {{"name", s.name}, {"points", s.cloud->size()}, {"T_base_sensor_init", pose_json(s.T_base_sensor_init)}});
   }
   add_topology_json(o.star, j);
   j["evaluation"] = cloud_evaluation_json(o.evaluation, o.evaluation_settings);
@@ -85,8 +87,9 @@ std::string cloud_table(const CloudRegistrationOutcome& o) {
         if (reg.source != e.source || reg.method != method) continue;
         const bool ok = reg.result.converged;
         any_failed |= !ok;
-        out << " | " << detail::fixed_cell(o.point_to_plane[i].symmetric.mean_m, 12, 4) << (ok ? ' ' : '*') << detail::fixed_cell(reg.result.time_ms, 10, 1)
-            << detail::fixed_cell(reg.result.inlier_rmse_m, 10, 4) << detail::fixed_cell(reg.result.inlier_ratio, 9, 2);
+        out << " | " << detail::fixed_cell(o.point_to_plane[i].symmetric.mean_m, 12, 4) << (ok ? ' ' : '*')
+            << detail::fixed_cell(reg.result.time_ms, 10, 1) << detail::fixed_cell(reg.result.inlier_rmse_m, 10, 4)
+            << detail::fixed_cell(reg.result.inlier_ratio, 9, 2);
       }
     }
     out << "\n";
@@ -102,8 +105,9 @@ void write_cloud_outputs(const CloudRegistrationOutcome& o, const std::string& d
   detail::write_text_file((d / "report.md").string(),
                           cloud_evaluation_markdown(o.evaluation, (d / "extrinsics_est.yaml").string()));
   write_extrinsics_yaml((d / "extrinsics_est.yaml").string(), o.estimated,
-                        "granary register: estimated T_base_sensor by " + registration::to_string(o.config.primary_method) +
-                            "; the reference '" + o.star.reference.sensor + "' keeps its initial extrinsic");
+                        "granary register: estimated T_base_sensor by " +
+                            registration::to_string(o.config.primary_method) + "; the reference '" +
+                            o.star.reference.sensor + "' keeps its initial extrinsic");
   detail::write_text_file((d / "extrinsics_est.urdf").string(), urdf_joints(o.estimated));
   detail::write_text_file((d / "extrinsics_est_static_tf.txt").string(), static_transform_commands(o.estimated));
   pcl::PointCloud<pcl::PointXYZRGB> merged;
@@ -113,7 +117,8 @@ void write_cloud_outputs(const CloudRegistrationOutcome& o, const std::string& d
     const auto cloud_base = registration::transformed(*s.cloud, e ? e->T_base_sensor : s.T_base_sensor_init);
     const std::vector<int> c = sensor_colour(static_cast<int>(i));  // the colours of the top views
     for (const auto& p : *cloud_base) {
-      pcl::PointXYZRGB q(static_cast<std::uint8_t>(c[0]), static_cast<std::uint8_t>(c[1]), static_cast<std::uint8_t>(c[2]));
+      pcl::PointXYZRGB q(static_cast<std::uint8_t>(c[0]), static_cast<std::uint8_t>(c[1]),
+                         static_cast<std::uint8_t>(c[2]));
       q.x = p.x;
       q.y = p.y;
       q.z = p.z;

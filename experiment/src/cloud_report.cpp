@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <sstream>
 
-#include "granary/metrics/cloud_evaluation.hpp"
-#include "granary/experiment/report.hpp"
 #include "granary/core/pose.hpp"
+#include "granary/experiment/report.hpp"
+#include "granary/metrics/cloud_evaluation.hpp"
 #include "report_text.hpp"
 
 namespace granary::experiment {
@@ -22,7 +22,8 @@ std::string num(double v, int precision) {
 
 }  // namespace
 
-nlohmann::json cloud_evaluation_json(const metrics::CloudEvaluation& e, const metrics::CloudEvaluationSettings& settings) {
+nlohmann::json cloud_evaluation_json(const metrics::CloudEvaluation& e,
+                                     const metrics::CloudEvaluationSettings& settings) {
   nlohmann::json j;
   j["reference"] = e.reference;
   j["truth_given"] = e.map_truth.has_value();

@@ -6,10 +6,10 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "granary/core/motion.hpp"
 #include "granary/scenes/scene_spec.hpp"
 #include "granary/sim/embree_scene.hpp"
 #include "granary/sim/lidar_simulator.hpp"
-#include "granary/core/motion.hpp"
 #include "granary/sim/random.hpp"
 
 namespace granary::experiment {
@@ -49,7 +49,8 @@ EvalCloud eval_cloud(const core::Scan& scan, const Eigen::Isometry3d& T_frame_se
                      double leaf_m) {
   std::vector<Eigen::Vector3d> moved;
   moved.reserve(kept.size());
-  for (int i : kept) moved.push_back(T_frame_sensor * scan[static_cast<std::size_t>(i)].getVector3fMap().cast<double>());
+  for (int i : kept)
+    moved.push_back(T_frame_sensor * scan[static_cast<std::size_t>(i)].getVector3fMap().cast<double>());
   EvalCloud out;
   for (int k : first_per_voxel(moved, leaf_m)) {
     const auto& src = scan[kept[k]];
@@ -64,7 +65,7 @@ EvalCloud eval_cloud(const core::Scan& scan, const Eigen::Isometry3d& T_frame_se
 // the pair's crop kept, in the source frame, with the plane's true normal and the model's range
 // noise.
 std::vector<metrics::BoundSample> bound_samples(const SimulatedSensor& source, const scenes::Scene& scene,
-                                       const Eigen::Isometry3d& T_world_base, const std::vector<int>& kept) {
+                                                const Eigen::Isometry3d& T_world_base, const std::vector<int>& kept) {
   const Eigen::Matrix3d R_source_world = (T_world_base * source.mount.T_base_sensor).linear().transpose();
   std::vector<metrics::BoundSample> out;
   for (int i : kept) {
@@ -99,7 +100,8 @@ MergedCloud merged_cloud(const ExperimentOutcome& o, const std::string& extrinsi
       } else {
         const ResultRow* row = nullptr;
         for (const auto& r : o.rows) {
-          if (r.registration.source == sensor.mount.name && registration::to_string(r.registration.method) == extrinsics) {
+          if (r.registration.source == sensor.mount.name &&
+              registration::to_string(r.registration.method) == extrinsics) {
             row = &r;
           }
         }
@@ -239,7 +241,8 @@ PairEvaluation score_pair(ExperimentOutcome& out, const scenes::Scene& scene, co
   e.source = pair.source;
   e.target = pair.target;
   e.pair_kind = pair_kind(source.mount.model.density, target.mount.model.density);
-  e.bound = metrics::accuracy_bound(bound_samples(source, scene, config.T_world_base, pair.source_kept), config.accuracy_bound);
+  e.bound = metrics::accuracy_bound(bound_samples(source, scene, config.T_world_base, pair.source_kept),
+                                    config.accuracy_bound);
   for (const auto& w : e.bound.weak_directions) out.warnings.push_back(e.source + " -> " + e.target + ": " + w.message);
   if (!e.bound.valid && e.bound.weak_directions.empty()) {
     out.warnings.push_back(e.source + " -> " + e.target + ": no accuracy bound: " + e.bound.reason);
@@ -265,8 +268,10 @@ std::vector<std::vector<char>> overlap_masks(const ExperimentOutcome& out) {
   for (const auto& pair : out.star.pairs) {
     for (std::size_t s = 0; s < out.sensors.size(); ++s) {
       const std::string& name = out.sensors[s].mount.name;
-      if (name == pair.source) for (int i : pair.source_kept) in_overlap[s][static_cast<std::size_t>(i)] = 1;
-      if (name == pair.target) for (int i : pair.target_kept) in_overlap[s][static_cast<std::size_t>(i)] = 1;
+      if (name == pair.source)
+        for (int i : pair.source_kept) in_overlap[s][static_cast<std::size_t>(i)] = 1;
+      if (name == pair.target)
+        for (int i : pair.target_kept) in_overlap[s][static_cast<std::size_t>(i)] = 1;
     }
   }
   return in_overlap;

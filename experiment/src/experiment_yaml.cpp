@@ -3,16 +3,15 @@
 #include <sstream>
 
 #include "granary/core/config_error.hpp"
-#include "granary/experiment/experiment.hpp"
-#include "granary/sim/lidar_catalogue.hpp"
-#include "granary/core/pose.hpp"
-#include "pipeline_yaml.hpp"
-#include "granary/scenes/scene_yaml.hpp"
 #include "granary/core/config_reader.hpp"
+#include "granary/core/pose.hpp"
+#include "granary/experiment/experiment.hpp"
+#include "granary/scenes/scene_yaml.hpp"
+#include "granary/sim/lidar_catalogue.hpp"
+#include "pipeline_yaml.hpp"
 
 namespace granary::experiment {
 namespace {
-
 
 Eigen::Isometry3d read_pose(core::MapReader& r, const Eigen::Isometry3d& fallback) {
   const Eigen::Vector3d rpy_rad = core::rpy_of(fallback.linear());
@@ -43,8 +42,7 @@ sim::SensorMount read_sensor(core::MapReader& r) {
     sim::apply_lidar_overrides(s.model, physics, r.file(), r.field("physics"));
   }
   if (overrides.size() > 0) sim::apply_lidar_overrides(s.model, overrides, r.file(), r.field("model"));
-  s.model.physics.range_noise_sigma_m =
-      r.non_negative("range_noise_sigma_m", s.model.physics.range_noise_sigma_m);
+  s.model.physics.range_noise_sigma_m = r.non_negative("range_noise_sigma_m", s.model.physics.range_noise_sigma_m);
   s.T_base_sensor = read_pose(r, Eigen::Isometry3d::Identity());
   if (r.has("azimuth_window_deg")) {
     const Eigen::Vector2d w = r.vec2("azimuth_window_deg", {-180.0, 180.0});
@@ -62,7 +60,8 @@ sim::SensorMount read_sensor(core::MapReader& r) {
 ExperimentConfig parse_document(const YAML::Node& root, const std::string& source) {
   ExperimentConfig c = default_experiment();
   c.source = source;
-  if (!root || root.IsNull()) throw core::ConfigError(source, 0, "", "expected a YAML map of experiment fields, got an empty document");
+  if (!root || root.IsNull())
+    throw core::ConfigError(source, 0, "", "expected a YAML map of experiment fields, got an empty document");
   core::MapReader top(source, root, "");
   c.name = top.text("name", c.name);
   c.seed = static_cast<std::uint64_t>(top.integer("seed", static_cast<int>(c.seed), 0));
@@ -113,8 +112,7 @@ ExperimentConfig parse_document(const YAML::Node& root, const std::string& sourc
   c.point_to_plane.k = evaluation.integer("plane_k", c.point_to_plane.k, 3);
   c.point_to_plane.max_neighbor_distance_m =
       evaluation.positive("max_neighbor_distance_m", c.point_to_plane.max_neighbor_distance_m);
-  c.point_to_plane.min_planar_spread =
-      evaluation.non_negative("min_planar_spread", c.point_to_plane.min_planar_spread);
+  c.point_to_plane.min_planar_spread = evaluation.non_negative("min_planar_spread", c.point_to_plane.min_planar_spread);
   c.planar_consistency.ransac_distance_m =
       evaluation.positive("plane_ransac_distance_m", c.planar_consistency.ransac_distance_m);
   c.planar_consistency.min_plane_points = static_cast<std::size_t>(
@@ -128,8 +126,7 @@ ExperimentConfig parse_document(const YAML::Node& root, const std::string& sourc
   if (c.accuracy_bound.min_incidence_cos > 1.0) {
     evaluation.fail("bound_min_incidence_cos", "expected a cosine in [0, 1]");
   }
-  c.accuracy_bound.degeneracy_ratio =
-      evaluation.positive("degeneracy_ratio", c.accuracy_bound.degeneracy_ratio);
+  c.accuracy_bound.degeneracy_ratio = evaluation.positive("degeneracy_ratio", c.accuracy_bound.degeneracy_ratio);
   evaluation.reject_unknown();
 
   top.reject_unknown();
@@ -161,7 +158,8 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
   try {
     return parse_document(root, source_name);
   } catch (const YAML::Exception& e) {  // a shape yaml-cpp itself rejects
-    throw core::ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
+    throw core::ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
+                            "unexpected YAML structure: " + e.msg);
   }
 }
 

@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "granary/core/config_error.hpp"
-#include "granary/core/pose.hpp"
 #include "granary/core/config_reader.hpp"
+#include "granary/core/pose.hpp"
 
 namespace granary::experiment {
 namespace {
@@ -47,8 +47,7 @@ void write_extrinsics_yaml(const std::string& path, const Extrinsics& extrinsics
     y << YAML::Key << "parent_frame" << YAML::Value << extrinsics.base_frame;
     y << YAML::Key << "child_frame" << YAML::Value << e.sensor;
     y << YAML::Key << "xyz_m" << YAML::Value << YAML::Flow << std::vector<double>{t.x(), t.y(), t.z()};
-    y << YAML::Key << "quaternion_xyzw" << YAML::Value << YAML::Flow
-      << std::vector<double>{q.x(), q.y(), q.z(), q.w()};
+    y << YAML::Key << "quaternion_xyzw" << YAML::Value << YAML::Flow << std::vector<double>{q.x(), q.y(), q.z(), q.w()};
     y << YAML::Key << "rpy_deg" << YAML::Value << YAML::Flow << std::vector<double>{rpy.x(), rpy.y(), rpy.z()};
     y << YAML::EndMap;
   }
@@ -151,10 +150,9 @@ std::string static_transform_commands(const Extrinsics& x) {
   for (const auto& e : x.sensors) {
     const Eigen::Vector3d t = e.T_base_sensor.translation();
     const Eigen::Quaterniond q(e.T_base_sensor.linear());
-    out << "ros2 run tf2_ros static_transform_publisher --x " << number(t.x()) << " --y " << number(t.y())
-        << " --z " << number(t.z()) << " --qx " << number(q.x()) << " --qy " << number(q.y()) << " --qz "
-        << number(q.z()) << " --qw " << number(q.w()) << " --frame-id " << x.base_frame << " --child-frame-id "
-        << e.sensor << "\n";
+    out << "ros2 run tf2_ros static_transform_publisher --x " << number(t.x()) << " --y " << number(t.y()) << " --z "
+        << number(t.z()) << " --qx " << number(q.x()) << " --qy " << number(q.y()) << " --qz " << number(q.z())
+        << " --qw " << number(q.w()) << " --frame-id " << x.base_frame << " --child-frame-id " << e.sensor << "\n";
   }
   return out.str();
 }

@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "granary/core/config_error.hpp"
-#include "granary/experiment/pipeline_config.hpp"
 #include "granary/core/pose.hpp"
+#include "granary/experiment/pipeline_config.hpp"
 
 namespace granary::experiment {
 namespace detail {
@@ -60,8 +60,10 @@ void read_pipeline(core::MapReader& r, registration::PipelineSettings& p, regist
   } else {
     r.node("methods");
   }
-  if (r.has("primary_method")) primary = read_method(r, r.node("primary_method"), r.field("primary_method"));
-  else r.node("primary_method");
+  if (r.has("primary_method"))
+    primary = read_method(r, r.node("primary_method"), r.field("primary_method"));
+  else
+    r.node("primary_method");
   bool primary_listed = false;
   for (auto m : p.methods) primary_listed |= m == primary;
   if (!primary_listed) r.fail("primary_method", "expected one of the methods listed in pipeline.methods");
@@ -86,10 +88,14 @@ void read_pipeline(core::MapReader& r, registration::PipelineSettings& p, regist
   }
   // Without an explicit mode: the boxes when there are any, the automatic region otherwise.
   const std::string crop = r.text("crop", p.crop_boxes_base.empty() ? "auto" : "boxes");
-  if (crop == "boxes") p.crop = registration::CropMode::kBoxes;
-  else if (crop == "auto") p.crop = registration::CropMode::kAuto;
-  else if (crop == "none") p.crop = registration::CropMode::kNone;
-  else r.fail("crop", "expected boxes, auto or none, got '" + crop + "'");
+  if (crop == "boxes")
+    p.crop = registration::CropMode::kBoxes;
+  else if (crop == "auto")
+    p.crop = registration::CropMode::kAuto;
+  else if (crop == "none")
+    p.crop = registration::CropMode::kNone;
+  else
+    r.fail("crop", "expected boxes, auto or none, got '" + crop + "'");
   if (p.crop == registration::CropMode::kBoxes && p.crop_boxes_base.empty()) {
     r.fail("crop", "expected crop_boxes for crop: boxes (or crop: auto)");
   }
@@ -109,8 +115,8 @@ std::optional<UnknownName> unknown_sensor_name(const registration::PipelineSetti
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
   if (p.reference != registration::kReferenceAuto && p.reference != registration::kReferenceByDensity &&
       !known(p.reference)) {
-    return UnknownName{"reference", "expected auto, by-density or one of the " + kind + "s (" + list + "), got '" +
-                                        p.reference + "'"};
+    return UnknownName{
+        "reference", "expected auto, by-density or one of the " + kind + "s (" + list + "), got '" + p.reference + "'"};
   }
   for (const auto& [name, box] : p.crop_boxes_base) {
     if (!known(name)) {
@@ -150,7 +156,8 @@ PipelineConfig parse_pipeline_config(const std::string& yaml_text, const std::st
     detail::read_pipeline(r, c.settings, c.primary_method);
     r.reject_unknown();
   } catch (const YAML::Exception& e) {
-    throw core::ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
+    throw core::ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
+                            "unexpected YAML structure: " + e.msg);
   }
   return c;
 }

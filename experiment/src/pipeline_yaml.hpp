@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "granary/registration/pipeline.hpp"
 #include "granary/core/config_reader.hpp"
+#include "granary/registration/pipeline.hpp"
 
 namespace granary::experiment::detail {
 

@@ -12,10 +12,10 @@
 
 #include "granary/core/cloud_file.hpp"
 #include "granary/core/config_error.hpp"
+#include "granary/core/config_reader.hpp"
+#include "granary/core/pose.hpp"
 #include "granary/experiment/top_view.hpp"
 #include "granary/sim/lidar_simulator.hpp"
-#include "granary/core/pose.hpp"
-#include "granary/core/config_reader.hpp"
 #include "report_text.hpp"
 
 namespace granary::experiment {
@@ -92,7 +92,8 @@ nlohmann::json accuracy_bound_json(const metrics::AccuracyBound& b) {
     j["rotation_std_deg"] = nullptr;
     j["translation_std_m"] = nullptr;
   }
-  j["scaled_information_eigenvalues"] = std::vector<double>(b.scaled_eigenvalues.data(), b.scaled_eigenvalues.data() + 6);
+  j["scaled_information_eigenvalues"] =
+      std::vector<double>(b.scaled_eigenvalues.data(), b.scaled_eigenvalues.data() + 6);
   j["weak_directions"] = nlohmann::json::array();
   for (const auto& w : b.weak_directions) {
     j["weak_directions"].push_back({{"axis", w.axis},
@@ -114,8 +115,11 @@ nlohmann::json bound_ratio_json(const metrics::PoseError& e, const metrics::Accu
 void add_topology_json(const registration::StarResult& star, nlohmann::json& j) {
   j["overlaps"] = nlohmann::json::array();
   for (const auto& ov : star.overlaps) {
-    j["overlaps"].push_back({{"a", ov.a}, {"b", ov.b}, {"a_seen_by_b", ov.a_seen_by_b},
-                             {"b_seen_by_a", ov.b_seen_by_a}, {"ratio", ov.ratio()}});
+    j["overlaps"].push_back({{"a", ov.a},
+                             {"b", ov.b},
+                             {"a_seen_by_b", ov.a_seen_by_b},
+                             {"b_seen_by_a", ov.b_seen_by_a},
+                             {"ratio", ov.ratio()}});
   }
   j["tree"] = nlohmann::json::array();
   for (const auto& e : star.edges) {
@@ -268,8 +272,10 @@ std::string paper_table(const ExperimentOutcome& o) {
       }
       const bool ok = row->registration.result.converged;
       any_failed |= !ok;
-      out << detail::fixed_cell(row->point_to_plane.symmetric.mean_m, 12, 4) << (ok ? ' ' : '*') << detail::fixed_cell(row->registration.result.time_ms, 10, 1)
-          << detail::fixed_cell(row->error.rotation_deg(), 11, 3) << detail::fixed_cell(row->error.translation_m, 11, 4);
+      out << detail::fixed_cell(row->point_to_plane.symmetric.mean_m, 12, 4) << (ok ? ' ' : '*')
+          << detail::fixed_cell(row->registration.result.time_ms, 10, 1)
+          << detail::fixed_cell(row->error.rotation_deg(), 11, 3)
+          << detail::fixed_cell(row->error.translation_m, 11, 4);
     }
     out << "\n";
   }

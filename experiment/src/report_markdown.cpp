@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <sstream>
 
+#include "granary/core/pose.hpp"
 #include "granary/experiment/report.hpp"
 #include "granary/experiment/top_view.hpp"
-#include "granary/core/pose.hpp"
 
 namespace granary::experiment {
 namespace {
@@ -60,8 +60,10 @@ void method_table(std::ostringstream& out, const ExperimentOutcome& o, const std
     out << "| " << registration::display_name(method) << " |";
     for (const auto& p : o.pairs) {
       const ResultRow* r = find_row(o, p.source, method);
-      if (r != nullptr) out << cells(*r);
-      else for (std::size_t h = 0; h < headers.size(); ++h) out << " |";
+      if (r != nullptr)
+        out << cells(*r);
+      else
+        for (std::size_t h = 0; h < headers.size(); ++h) out << " |";
     }
     out << "\n";
   }
@@ -94,8 +96,9 @@ void plane_table(std::ostringstream& out, const ExperimentOutcome& o, bool truth
 void title_section(std::ostringstream& out, const ExperimentOutcome& o) {
   const std::string primary = registration::display_name(o.config.primary_method);
   out << "# granary report: experiment `" << o.config.name << "`\n\n"
-      << "Seed " << o.config.seed << ", reference `" << o.star.reference.sensor << "` (" << o.star.reference.reason << "), primary method " << primary
-      << ", experiment file `" << o.config.source << "`. Every number is also in `report.json` "
+      << "Seed " << o.config.seed << ", reference `" << o.star.reference.sensor << "` (" << o.star.reference.reason
+      << "), primary method " << primary << ", experiment file `" << o.config.source
+      << "`. Every number is also in `report.json` "
       << "(schema and definitions: docs/report.md, docs/metrics.md).\n\n";
 
   if (!o.warnings.empty()) {

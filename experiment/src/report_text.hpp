@@ -30,8 +30,10 @@ inline void put_point_to_plane(nlohmann::json& r, const metrics::SymmetricPointT
 // A right-aligned table cell; "n/a" when not finite.
 inline std::string fixed_cell(double v, int width, int precision) {
   char buffer[64];
-  if (std::isfinite(v)) std::snprintf(buffer, sizeof buffer, "%*.*f", width, precision, v);
-  else std::snprintf(buffer, sizeof buffer, "%*s", width, "n/a");
+  if (std::isfinite(v))
+    std::snprintf(buffer, sizeof buffer, "%*.*f", width, precision, v);
+  else
+    std::snprintf(buffer, sizeof buffer, "%*s", width, "n/a");
   return buffer;
 }
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "granary/registration/preprocess.hpp"
 #include "granary/core/units.hpp"
+#include "granary/registration/preprocess.hpp"
 
 namespace granary::metrics {
 

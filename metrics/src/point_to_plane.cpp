@@ -10,8 +10,7 @@
 
 namespace granary::metrics {
 
-PointToPlaneError point_to_plane_error(const registration::Cloud& source,
-                                       const registration::Cloud& target,
+PointToPlaneError point_to_plane_error(const registration::Cloud& source, const registration::Cloud& target,
                                        const PointToPlaneSettings& settings) {
   PointToPlaneError out;
   out.source_points = source.size();
@@ -88,8 +87,8 @@ SymmetricPointToPlaneError pair_point_to_plane_error(const registration::Prepare
                                                      const PointToPlaneSettings& settings) {
   const auto source_points = registration::transformed(*pair.source_base, correction);
   const auto source_surface = registration::transformed(*pair.source_cropped_base, correction);
-  return symmetric_point_to_plane_error(*source_points, *source_surface, *pair.target_base,
-                                        *pair.target_cropped_base, settings);
+  return symmetric_point_to_plane_error(*source_points, *source_surface, *pair.target_base, *pair.target_cropped_base,
+                                        settings);
 }
 
 }  // namespace granary::metrics

@@ -4,10 +4,11 @@
 
 namespace granary::registration::detail {
 
-MethodOutput align_gicp(const Cloud::Ptr& source, const Cloud::Ptr& target,
-                        const Eigen::Matrix4f& init, const RegistrationSettings& s) {
+MethodOutput align_gicp(const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matrix4f& init,
+                        const RegistrationSettings& s) {
   using Gicp = pcl::GeneralizedIterativeClosestPoint<Point, Point>;
-  return align_correspondences<Gicp>(source, target, init, s, [&](Gicp& gicp) { gicp.setCorrespondenceRandomness(s.gicp_covariance_k); });
+  return align_correspondences<Gicp>(source, target, init, s,
+                                     [&](Gicp& gicp) { gicp.setCorrespondenceRandomness(s.gicp_covariance_k); });
 }
 
 }  // namespace granary::registration::detail

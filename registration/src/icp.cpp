@@ -4,10 +4,11 @@
 
 namespace granary::registration::detail {
 
-MethodOutput align_icp(const Cloud::Ptr& source, const Cloud::Ptr& target,
-                       const Eigen::Matrix4f& init, const RegistrationSettings& s) {
+MethodOutput align_icp(const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matrix4f& init,
+                       const RegistrationSettings& s) {
   using Icp = pcl::IterativeClosestPoint<Point, Point>;
-  return align_correspondences<Icp>(source, target, init, s, [&](Icp& icp) { icp.setUseReciprocalCorrespondences(s.reciprocal_correspondences); });
+  return align_correspondences<Icp>(
+      source, target, init, s, [&](Icp& icp) { icp.setUseReciprocalCorrespondences(s.reciprocal_correspondences); });
 }
 
 }  // namespace granary::registration::detail

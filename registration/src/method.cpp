@@ -30,8 +30,8 @@ bool is_finite_rigid(const Eigen::Isometry3d& T) {
 }
 
 // Inlier statistics of T * source against target, within the correspondence distance.
-void score(const Cloud& source, const pcl::KdTreeFLANN<Point>& target_tree,
-           const Eigen::Isometry3d& T, double max_distance_m, RegistrationResult& r) {
+void score(const Cloud& source, const pcl::KdTreeFLANN<Point>& target_tree, const Eigen::Isometry3d& T,
+           double max_distance_m, RegistrationResult& r) {
   const Eigen::Matrix3f R = T.linear().cast<float>();
   const Eigen::Vector3f t = T.translation().cast<float>();
   std::vector<int> index(1);
@@ -56,20 +56,28 @@ void score(const Cloud& source, const pcl::KdTreeFLANN<Point>& target_tree,
 
 std::string to_string(Method method) {
   switch (method) {
-    case Method::kIcp: return "icp";
-    case Method::kPointToPlaneIcp: return "p2plane_icp";
-    case Method::kNdt: return "ndt";
-    case Method::kGicp: return "gicp";
+    case Method::kIcp:
+      return "icp";
+    case Method::kPointToPlaneIcp:
+      return "p2plane_icp";
+    case Method::kNdt:
+      return "ndt";
+    case Method::kGicp:
+      return "gicp";
   }
   return "unknown";
 }
 
 std::string display_name(Method method) {
   switch (method) {
-    case Method::kIcp: return "ICP";
-    case Method::kPointToPlaneIcp: return "Point-to-Plane ICP";
-    case Method::kNdt: return "NDT";
-    case Method::kGicp: return "GICP";
+    case Method::kIcp:
+      return "ICP";
+    case Method::kPointToPlaneIcp:
+      return "Point-to-Plane ICP";
+    case Method::kNdt:
+      return "NDT";
+    case Method::kGicp:
+      return "GICP";
   }
   return "unknown";
 }
@@ -81,9 +89,7 @@ std::optional<Method> method_from_string(const std::string& name) {
   return std::nullopt;
 }
 
-std::vector<Method> all_methods() {
-  return {Method::kIcp, Method::kPointToPlaneIcp, Method::kNdt, Method::kGicp};
-}
+std::vector<Method> all_methods() { return {Method::kIcp, Method::kPointToPlaneIcp, Method::kNdt, Method::kGicp}; }
 
 void RegistrationSettings::validate() const {
   require(max_correspondence_distance_m > 0 && std::isfinite(max_correspondence_distance_m),
@@ -99,8 +105,7 @@ void RegistrationSettings::validate() const {
 }
 
 RegistrationResult register_pair(Method method, const Cloud& source, const Cloud& target,
-                                 const Eigen::Isometry3d& T_target_source_init,
-                                 const RegistrationSettings& settings) {
+                                 const Eigen::Isometry3d& T_target_source_init, const RegistrationSettings& settings) {
   settings.validate();
   RegistrationResult result;
   result.T_target_source = T_target_source_init;
@@ -123,12 +128,18 @@ RegistrationResult register_pair(Method method, const Cloud& source, const Cloud
   const auto start = std::chrono::steady_clock::now();
   try {
     switch (method) {
-      case Method::kIcp: out = detail::align_icp(source_c, target_c, init_c, settings); break;
+      case Method::kIcp:
+        out = detail::align_icp(source_c, target_c, init_c, settings);
+        break;
       case Method::kPointToPlaneIcp:
         out = detail::align_point_to_plane_icp(source_c, target_c, init_c, settings);
         break;
-      case Method::kNdt: out = detail::align_ndt(source_c, target_c, init_c, settings); break;
-      case Method::kGicp: out = detail::align_gicp(source_c, target_c, init_c, settings); break;
+      case Method::kNdt:
+        out = detail::align_ndt(source_c, target_c, init_c, settings);
+        break;
+      case Method::kGicp:
+        out = detail::align_gicp(source_c, target_c, init_c, settings);
+        break;
     }
   } catch (const std::exception& e) {
     result.status = std::string("failed: ") + e.what();

@@ -37,13 +37,13 @@ MethodOutput align_correspondences(const CloudPtr& source, const CloudPtr& targe
   return {method.getFinalTransformation(), method.iterations()};
 }
 
-MethodOutput align_icp(const Cloud::Ptr& source, const Cloud::Ptr& target,
-                       const Eigen::Matrix4f& init, const RegistrationSettings& settings);
-MethodOutput align_point_to_plane_icp(const Cloud::Ptr& source, const Cloud::Ptr& target,
-                                      const Eigen::Matrix4f& init, const RegistrationSettings& settings);
-MethodOutput align_ndt(const Cloud::Ptr& source, const Cloud::Ptr& target,
-                       const Eigen::Matrix4f& init, const RegistrationSettings& settings);
-MethodOutput align_gicp(const Cloud::Ptr& source, const Cloud::Ptr& target,
-                        const Eigen::Matrix4f& init, const RegistrationSettings& settings);
+MethodOutput align_icp(const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matrix4f& init,
+                       const RegistrationSettings& settings);
+MethodOutput align_point_to_plane_icp(const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matrix4f& init,
+                                      const RegistrationSettings& settings);
+MethodOutput align_ndt(const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matrix4f& init,
+                       const RegistrationSettings& settings);
+MethodOutput align_gicp(const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matrix4f& init,
+                        const RegistrationSettings& settings);
 
 }  // namespace granary::registration::detail

@@ -4,8 +4,8 @@
 
 namespace granary::registration::detail {
 
-MethodOutput align_ndt(const Cloud::Ptr& source, const Cloud::Ptr& target,
-                       const Eigen::Matrix4f& init, const RegistrationSettings& s) {
+MethodOutput align_ndt(const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matrix4f& init,
+                       const RegistrationSettings& s) {
   Counted<pcl::NormalDistributionsTransform<Point, Point>> ndt;
   ndt.setResolution(static_cast<float>(s.ndt_resolution_m));
   ndt.setStepSize(s.ndt_step_size_m);

@@ -6,10 +6,7 @@
 #include "granary/core/units.hpp"
 
 namespace granary::registration {
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 void FootprintSettings::validate() const {
   if (!(azimuth_bin_rad > 0.0 && azimuth_bin_rad <= core::kPi / 4)) {
@@ -34,8 +31,8 @@ SensorFootprint SensorFootprint::from_cloud(const Cloud& cloud_sensor, const Foo
     if (!std::isfinite(range) || range <= 0.0) continue;
     const double azimuth = std::atan2(double(p.y), double(p.x));
     const double elevation = std::asin(std::clamp(double(p.z) / range, -1.0, 1.0));
-    const auto index = static_cast<std::size_t>(
-        std::min(bin_count - 1, std::floor((azimuth + core::kPi) / settings.azimuth_bin_rad)));
+    const auto index =
+        static_cast<std::size_t>(std::min(bin_count - 1, std::floor((azimuth + core::kPi) / settings.azimuth_bin_rad)));
     Bin& bin = fp.bins_[index];
     if (!bin.occupied) {
       bin = {true, elevation, elevation, range};

@@ -25,9 +25,12 @@ const SensorCloud& sensor_named(const std::vector<SensorCloud>& sensors, const s
 
 std::string to_string(CropMode mode) {
   switch (mode) {
-    case CropMode::kBoxes: return "boxes";
-    case CropMode::kAuto: return "auto";
-    case CropMode::kNone: return "none";
+    case CropMode::kBoxes:
+      return "boxes";
+    case CropMode::kAuto:
+      return "auto";
+    case CropMode::kNone:
+      return "none";
   }
   return "?";
 }
@@ -50,7 +53,8 @@ void PipelineSettings::validate() const {
   registration.validate();
 }
 
-std::vector<SensorFootprint> learn_footprints(const std::vector<SensorCloud>& sensors, const FootprintSettings& settings) {
+std::vector<SensorFootprint> learn_footprints(const std::vector<SensorCloud>& sensors,
+                                              const FootprintSettings& settings) {
   std::vector<SensorFootprint> footprints;
   for (const auto& s : sensors) footprints.push_back(SensorFootprint::from_cloud(*s.cloud, settings));
   return footprints;
@@ -147,7 +151,8 @@ StarResult register_star(const std::vector<SensorCloud>& sensors, const Pipeline
   for (const TreeEdge& edge : star.edges) {
     const SensorCloud& source = sensor_named(sensors, edge.source);
     const SensorCloud& target = sensor_named(sensors, edge.target);
-    PreparedPair pair = prepare_pair(source, target, settings, footprint_of.at(source.name), footprint_of.at(target.name));
+    PreparedPair pair =
+        prepare_pair(source, target, settings, footprint_of.at(source.name), footprint_of.at(target.name));
     for (Method m : settings.methods) {
       PairRegistration reg;
       reg.source = source.name;
@@ -156,12 +161,13 @@ StarResult register_star(const std::vector<SensorCloud>& sensors, const Pipeline
       reg.reference = reference.name;
       reg.source_points = pair.source_base->size();
       reg.target_points = pair.target_base->size();
-      reg.result = register_pair(m, *pair.source_base, *pair.target_base, Eigen::Isometry3d::Identity(),
-                                 settings.registration);
+      reg.result =
+          register_pair(m, *pair.source_base, *pair.target_base, Eigen::Isometry3d::Identity(), settings.registration);
       // The method ran on the pair's base-frame clouds: its transform maps source_base onto
       // target_base, and through both initial extrinsics it is the sensor-frame pose.
       reg.T_target_base_source_base = reg.result.T_target_source;
-      reg.T_target_source = target.T_base_sensor_init.inverse() * reg.T_target_base_source_base * source.T_base_sensor_init;
+      reg.T_target_source =
+          target.T_base_sensor_init.inverse() * reg.T_target_base_source_base * source.T_base_sensor_init;
       reg.T_base_source = T_base_est[m].at(target.name) * reg.T_target_source;
       reg.T_reference_source = reference.T_base_sensor_init.inverse() * reg.T_base_source;
       T_base_est[m][source.name] = reg.T_base_source;

@@ -30,12 +30,14 @@ pcl::PointCloud<pcl::PointNormal>::Ptr with_normals(const Cloud::Ptr& cloud, int
 
 }  // namespace
 
-MethodOutput align_point_to_plane_icp(const Cloud::Ptr& source, const Cloud::Ptr& target,
-                                      const Eigen::Matrix4f& init, const RegistrationSettings& s) {
+MethodOutput align_point_to_plane_icp(const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matrix4f& init,
+                                      const RegistrationSettings& s) {
   const auto source_n = with_normals(source, s.normal_k);
   const auto target_n = with_normals(target, s.normal_k);
   using Icp = pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal>;
-  return align_correspondences<Icp>(source_n, target_n, init, s, [&](Icp& icp) { icp.setUseReciprocalCorrespondences(s.reciprocal_correspondences); });
+  return align_correspondences<Icp>(source_n, target_n, init, s, [&](Icp& icp) {
+    icp.setUseReciprocalCorrespondences(s.reciprocal_correspondences);
+  });
 }
 
 }  // namespace granary::registration::detail

@@ -23,8 +23,8 @@ std::uint64_t mix(std::uint64_t x) {
 }
 
 double lattice(std::uint64_t seed, long long i, long long j) {
-  const std::uint64_t h = mix(seed ^ mix(static_cast<std::uint64_t>(i) * 0x100000001B3ull ^
-                                         mix(static_cast<std::uint64_t>(j))));
+  const std::uint64_t h =
+      mix(seed ^ mix(static_cast<std::uint64_t>(i) * 0x100000001B3ull ^ mix(static_cast<std::uint64_t>(j))));
   return static_cast<double>(h >> 11) * 0x1.0p-53 * 2.0 - 1.0;  // [-1, 1)
 }
 
@@ -118,14 +118,14 @@ void validate_grain_surface(const GrainSurfaceParams& p, const Eigen::Vector2d& 
   const double max_angle = 45.0 * core::kPi / 180.0;
   for (const auto& pile : p.piles) {
     require(pile.height_m > 0.0, "grain.piles.height_m", "a positive height");
-    require(pile.repose_angle_rad >= min_angle && pile.repose_angle_rad <= max_angle,
-            "grain.piles.repose_angle_deg", "an angle of repose in [10, 45] deg");
+    require(pile.repose_angle_rad >= min_angle && pile.repose_angle_rad <= max_angle, "grain.piles.repose_angle_deg",
+            "an angle of repose in [10, 45] deg");
     require(inside(pile.center_xy_m, lo, hi), "grain.piles.center_m", "a centre inside the floor");
   }
   for (const auto& ridge : p.ridges) {
     require(ridge.height_m > 0.0, "grain.ridges.height_m", "a positive height");
-    require(ridge.repose_angle_rad >= min_angle && ridge.repose_angle_rad <= max_angle,
-            "grain.ridges.repose_angle_deg", "an angle of repose in [10, 45] deg");
+    require(ridge.repose_angle_rad >= min_angle && ridge.repose_angle_rad <= max_angle, "grain.ridges.repose_angle_deg",
+            "an angle of repose in [10, 45] deg");
     require((ridge.end_xy_m - ridge.start_xy_m).norm() > 0.0, "grain.ridges", "distinct start and end");
     require(inside(ridge.start_xy_m, lo, hi) && inside(ridge.end_xy_m, lo, hi), "grain.ridges",
             "ends inside the floor");
@@ -138,8 +138,7 @@ void validate_grain_surface(const GrainSurfaceParams& p, const Eigen::Vector2d& 
   }
 }
 
-int add_grain_surface(Scene& scene, const GrainSurfaceParams& p, const Eigen::Vector2d& lo,
-                      const Eigen::Vector2d& hi) {
+int add_grain_surface(Scene& scene, const GrainSurfaceParams& p, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
   Plane level;
   level.normal = Eigen::Vector3d::UnitZ();
   level.offset = 0.0;
@@ -161,8 +160,7 @@ int add_grain_surface(Scene& scene, const GrainSurfaceParams& p, const Eigen::Ve
   auto add = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
     const Eigen::Vector2d centroid = ((a + b + c) / 3.0).head<2>();
     const bool flat = a.z() == 0.0 && b.z() == 0.0 && c.z() == 0.0;
-    FaceTruth truth{SemanticClass::kGrain, flat ? 0 : grain_height(p, centroid).instance,
-                    flat ? plane_id : kNoPlane};
+    FaceTruth truth{SemanticClass::kGrain, flat ? 0 : grain_height(p, centroid).instance, flat ? plane_id : kNoPlane};
     scene.add_polygon({a, b, c}, truth);
   };
   for (int j = 0; j < ny; ++j) {

@@ -26,20 +26,19 @@ Plane plane_of_polygon(const std::vector<Eigen::Vector3d>& vertices) {
   return plane;
 }
 
-int add_planar_polygon(Scene& scene, const std::vector<Eigen::Vector3d>& vertices,
-                       SemanticClass semantic, int instance) {
+int add_planar_polygon(Scene& scene, const std::vector<Eigen::Vector3d>& vertices, SemanticClass semantic,
+                       int instance) {
   const int plane_id = scene.add_plane(plane_of_polygon(vertices));
   add_polygon_on_plane(scene, vertices, semantic, instance, plane_id);
   return plane_id;
 }
 
-void add_polygon_on_plane(Scene& scene, const std::vector<Eigen::Vector3d>& vertices,
-                          SemanticClass semantic, int instance, int plane_id) {
+void add_polygon_on_plane(Scene& scene, const std::vector<Eigen::Vector3d>& vertices, SemanticClass semantic,
+                          int instance, int plane_id) {
   scene.add_polygon(vertices, FaceTruth{semantic, instance, plane_id});
 }
 
-void add_box(Scene& scene, const Eigen::AlignedBox3d& box, SemanticClass semantic, int instance,
-             bool with_bottom) {
+void add_box(Scene& scene, const Eigen::AlignedBox3d& box, SemanticClass semantic, int instance, bool with_bottom) {
   const Eigen::Vector3d a = box.min();
   const Eigen::Vector3d b = box.max();
   auto corner = [&](int i, int j, int k) {
@@ -55,13 +54,12 @@ void add_box(Scene& scene, const Eigen::AlignedBox3d& box, SemanticClass semanti
   };
   for (const auto& f : faces) add_planar_polygon(scene, f, semantic, instance);
   if (with_bottom) {
-    add_planar_polygon(scene, {corner(0, 0, 0), corner(0, 1, 0), corner(1, 1, 0), corner(1, 0, 0)},
-                       semantic, instance);
+    add_planar_polygon(scene, {corner(0, 0, 0), corner(0, 1, 0), corner(1, 1, 0), corner(1, 0, 0)}, semantic, instance);
   }
 }
 
-void add_cylinder(Scene& scene, const Eigen::Vector3d& start, const Eigen::Vector3d& end,
-                  double radius_m, int segments, SemanticClass semantic, int instance) {
+void add_cylinder(Scene& scene, const Eigen::Vector3d& start, const Eigen::Vector3d& end, double radius_m, int segments,
+                  SemanticClass semantic, int instance) {
   const Eigen::Vector3d axis = end - start;
   if (axis.norm() < 1e-9 || radius_m <= 0.0 || segments < 3) {
     throw std::invalid_argument("add_cylinder: degenerate cylinder");
@@ -83,12 +81,11 @@ void add_cylinder(Scene& scene, const Eigen::Vector3d& start, const Eigen::Vecto
   }
   // Caps: the end cap faces +w (counter-clockwise as generated), the start cap -w.
   add_planar_polygon(scene, ring1, semantic, instance);
-  add_planar_polygon(scene, std::vector<Eigen::Vector3d>(ring0.rbegin(), ring0.rend()), semantic,
-                     instance);
+  add_planar_polygon(scene, std::vector<Eigen::Vector3d>(ring0.rbegin(), ring0.rend()), semantic, instance);
 }
 
-int add_horizontal_grid(Scene& scene, const Eigen::Vector2d& min_xy, const Eigen::Vector2d& max_xy,
-                        double z, double cell_m, SemanticClass semantic, int instance) {
+int add_horizontal_grid(Scene& scene, const Eigen::Vector2d& min_xy, const Eigen::Vector2d& max_xy, double z,
+                        double cell_m, SemanticClass semantic, int instance) {
   if (!(cell_m > 0.0) || !(max_xy.array() > min_xy.array()).all()) {
     throw std::invalid_argument("add_horizontal_grid: empty grid");
   }
@@ -105,15 +102,14 @@ int add_horizontal_grid(Scene& scene, const Eigen::Vector2d& min_xy, const Eigen
       const double x1 = min_xy.x() + extent.x() * (i + 1) / nx;
       const double y0 = min_xy.y() + extent.y() * j / ny;
       const double y1 = min_xy.y() + extent.y() * (j + 1) / ny;
-      add_polygon_on_plane(scene, {{x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}}, semantic,
-                           instance, plane_id);
+      add_polygon_on_plane(scene, {{x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}}, semantic, instance, plane_id);
     }
   }
   return plane_id;
 }
 
-int add_planar_polygon_facing(Scene& scene, std::vector<Eigen::Vector3d> vertices,
-                              const Eigen::Vector3d& towards, SemanticClass semantic, int instance) {
+int add_planar_polygon_facing(Scene& scene, std::vector<Eigen::Vector3d> vertices, const Eigen::Vector3d& towards,
+                              SemanticClass semantic, int instance) {
   Plane plane = plane_of_polygon(vertices);
   if (plane.signed_distance(towards) < 0.0) {
     std::reverse(vertices.begin(), vertices.end());
@@ -125,8 +121,8 @@ int add_planar_polygon_facing(Scene& scene, std::vector<Eigen::Vector3d> vertice
   return plane_id;
 }
 
-void add_beam(Scene& scene, const Eigen::Vector3d& start, const Eigen::Vector3d& end, double width_m,
-              double height_m, const Eigen::Vector3d& up_hint, SemanticClass semantic, int instance) {
+void add_beam(Scene& scene, const Eigen::Vector3d& start, const Eigen::Vector3d& end, double width_m, double height_m,
+              const Eigen::Vector3d& up_hint, SemanticClass semantic, int instance) {
   const Eigen::Vector3d axis = end - start;
   if (axis.norm() < 1e-9 || !(width_m > 0.0) || !(height_m > 0.0)) {
     throw std::invalid_argument("add_beam: degenerate beam");

@@ -9,14 +9,22 @@ SceneFileError::SceneFileError(const std::string& file, const std::string& messa
 
 std::array<std::uint8_t, 3> class_colour(SemanticClass semantic) {
   switch (semantic) {
-    case SemanticClass::kGrain: return {222, 184, 92};
-    case SemanticClass::kWall: return {150, 160, 175};
-    case SemanticClass::kRoof: return {110, 125, 150};
-    case SemanticClass::kColumn: return {200, 80, 60};
-    case SemanticClass::kEquipment: return {60, 150, 210};
-    case SemanticClass::kStructure: return {230, 130, 40};
-    case SemanticClass::kOpening: return {90, 190, 90};
-    case SemanticClass::kUnknown: break;
+    case SemanticClass::kGrain:
+      return {222, 184, 92};
+    case SemanticClass::kWall:
+      return {150, 160, 175};
+    case SemanticClass::kRoof:
+      return {110, 125, 150};
+    case SemanticClass::kColumn:
+      return {200, 80, 60};
+    case SemanticClass::kEquipment:
+      return {60, 150, 210};
+    case SemanticClass::kStructure:
+      return {230, 130, 40};
+    case SemanticClass::kOpening:
+      return {90, 190, 90};
+    case SemanticClass::kUnknown:
+      break;
   }
   return {200, 200, 200};
 }

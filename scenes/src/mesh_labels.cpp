@@ -76,8 +76,8 @@ FileLabels read_label_file(const std::string& path, std::size_t expected_faces) 
     }
   }
   if (labels.faces.size() != expected_faces) {
-    throw SceneFileError(path, "expected one label line per mesh face (" + std::to_string(expected_faces) +
-                                   "), got " + std::to_string(labels.faces.size()));
+    throw SceneFileError(path, "expected one label line per mesh face (" + std::to_string(expected_faces) + "), got " +
+                                   std::to_string(labels.faces.size()));
   }
   return labels;
 }

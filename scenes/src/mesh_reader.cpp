@@ -9,13 +9,13 @@
 #include "mesh_points.hpp"
 #include "mesh_repair.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <unistd.h>
 
 namespace granary::scenes {
 namespace {
@@ -40,13 +40,13 @@ std::string checked_extension(const MeshFileOptions& options) {
 
 // Reads `path` into `poly`, from a temporary copy holding `repaired_text` when that is not empty.
 // Returns what OpenMesh found in the file (face colours or not).
-OpenMesh::IO::Options read_poly_mesh(const std::string& path, const std::string& ext,
-                                     const std::string& repaired_text, PolyMesh& poly) {
+OpenMesh::IO::Options read_poly_mesh(const std::string& path, const std::string& ext, const std::string& repaired_text,
+                                     PolyMesh& poly) {
   std::string read_path = path;
   if (!repaired_text.empty()) {
     static std::atomic<int> counter{0};  // meshes may be loaded from several threads
-    read_path = (fs::temp_directory_path() / ("granary_repaired_" + std::to_string(::getpid()) + "_" +
-                                              std::to_string(counter++) + ext))
+    read_path = (fs::temp_directory_path() /
+                 ("granary_repaired_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ext))
                     .string();
     std::ofstream(read_path, std::ios::binary) << repaired_text;
   }

@@ -20,8 +20,8 @@ struct Triangle {
 };
 
 struct RepairedText {
-  std::string text;                 // empty when nothing needed repair
-  std::set<std::size_t> vertices;   // the vertex records that held a non-finite coordinate
+  std::string text;                // empty when nothing needed repair
+  std::set<std::size_t> vertices;  // the vertex records that held a non-finite coordinate
 };
 
 // OpenMesh's ASCII readers stop at a "nan" coordinate and return an empty mesh. To repair rather

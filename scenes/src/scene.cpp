@@ -6,23 +6,30 @@ namespace granary::scenes {
 
 std::string to_string(SemanticClass semantic) {
   switch (semantic) {
-    case SemanticClass::kGrain: return "grain";
-    case SemanticClass::kWall: return "wall";
-    case SemanticClass::kRoof: return "roof";
-    case SemanticClass::kColumn: return "column";
-    case SemanticClass::kEquipment: return "equipment";
-    case SemanticClass::kStructure: return "structure";
-    case SemanticClass::kOpening: return "opening";
-    case SemanticClass::kUnknown: break;
+    case SemanticClass::kGrain:
+      return "grain";
+    case SemanticClass::kWall:
+      return "wall";
+    case SemanticClass::kRoof:
+      return "roof";
+    case SemanticClass::kColumn:
+      return "column";
+    case SemanticClass::kEquipment:
+      return "equipment";
+    case SemanticClass::kStructure:
+      return "structure";
+    case SemanticClass::kOpening:
+      return "opening";
+    case SemanticClass::kUnknown:
+      break;
   }
   return "unknown";
 }
 
 const std::vector<SemanticClass>& all_semantic_classes() {
   static const std::vector<SemanticClass> classes = {
-      SemanticClass::kUnknown, SemanticClass::kGrain,     SemanticClass::kWall,
-      SemanticClass::kRoof,    SemanticClass::kColumn,    SemanticClass::kEquipment,
-      SemanticClass::kStructure, SemanticClass::kOpening};
+      SemanticClass::kUnknown, SemanticClass::kGrain,     SemanticClass::kWall,      SemanticClass::kRoof,
+      SemanticClass::kColumn,  SemanticClass::kEquipment, SemanticClass::kStructure, SemanticClass::kOpening};
   return classes;
 }
 
@@ -52,8 +59,7 @@ int Scene::add_plane(const Plane& plane) {
 
 void Scene::add_polygon(const std::vector<Eigen::Vector3d>& vertices, const FaceTruth& truth) {
   if (vertices.size() < 3) throw std::invalid_argument("Scene::add_polygon: fewer than 3 vertices");
-  if (truth.plane_id != kNoPlane &&
-      (truth.plane_id < 0 || truth.plane_id >= static_cast<int>(planes_.size()))) {
+  if (truth.plane_id != kNoPlane && (truth.plane_id < 0 || truth.plane_id >= static_cast<int>(planes_.size()))) {
     throw std::invalid_argument("Scene::add_polygon: unknown plane id");
   }
   std::vector<Mesh::VertexHandle> handles;

@@ -12,9 +12,12 @@ std::string SceneSpec::describe() const {
 
 Scene build_scene(const SceneSpec& spec, std::vector<std::string>* warnings) {
   switch (spec.kind) {
-    case SceneSpec::Kind::kWarehouse: return make_warehouse(spec.warehouse);
-    case SceneSpec::Kind::kSilo: return make_silo(spec.silo);
-    case SceneSpec::Kind::kMeshFile: break;
+    case SceneSpec::Kind::kWarehouse:
+      return make_warehouse(spec.warehouse);
+    case SceneSpec::Kind::kSilo:
+      return make_silo(spec.silo);
+    case SceneSpec::Kind::kMeshFile:
+      break;
   }
   LoadedMesh loaded = load_mesh_file(spec.mesh);
   if (warnings) warnings->insert(warnings->end(), loaded.warnings.begin(), loaded.warnings.end());

@@ -127,18 +127,17 @@ void read_hall(core::MapReader& r, scenes::WarehouseParams& p) {
 
 void read_openings(core::MapReader& r, scenes::WarehouseParams& p) {
   using scenes::OpeningKind;
-  read_list<scenes::WallOpening>(r, "openings", "{wall, kind, center_m, bottom_m, width_m, height_m}", p.openings,
-                                 [](core::MapReader& m) {
-                                   scenes::WallOpening o;
-                                   o.wall = read_wall(m, o.wall);
-                                   o.kind = read_enum(m, "kind", o.kind,
-                                                      {OpeningKind::kDoor, OpeningKind::kWindow, OpeningKind::kVent});
-                                   o.center_m = m.number("center_m", o.center_m);
-                                   o.bottom_m = m.non_negative("bottom_m", o.bottom_m);
-                                   o.width_m = m.positive("width_m", o.width_m);
-                                   o.height_m = m.positive("height_m", o.height_m);
-                                   return o;
-                                 });
+  read_list<scenes::WallOpening>(
+      r, "openings", "{wall, kind, center_m, bottom_m, width_m, height_m}", p.openings, [](core::MapReader& m) {
+        scenes::WallOpening o;
+        o.wall = read_wall(m, o.wall);
+        o.kind = read_enum(m, "kind", o.kind, {OpeningKind::kDoor, OpeningKind::kWindow, OpeningKind::kVent});
+        o.center_m = m.number("center_m", o.center_m);
+        o.bottom_m = m.non_negative("bottom_m", o.bottom_m);
+        o.width_m = m.positive("width_m", o.width_m);
+        o.height_m = m.positive("height_m", o.height_m);
+        return o;
+      });
 }
 
 // Equipment that runs straight from start_m to end_m with one size across (a duct's or pipe's
@@ -187,14 +186,15 @@ void read_equipment(core::MapReader& r, scenes::WarehouseParams& p) {
   read_list<PipeEquipment>(r, "pipes", "{start_m, end_m, radius_m}", p.pipes, [](core::MapReader& m) {
     return read_run(m, &PipeEquipment::start_m, &PipeEquipment::end_m, &PipeEquipment::radius_m, "radius_m");
   });
-  read_list<scenes::Walkway>(r, "walkways", "{wall, start_m, end_m, height_m, width_m}", p.walkways, [](core::MapReader& m) {
-    scenes::Walkway w;
-    w.wall = read_wall(m, w.wall);
-    read_ends(m, w.start_m, w.end_m);
-    w.height_m = m.positive("height_m", w.height_m);
-    w.width_m = m.positive("width_m", w.width_m);
-    return w;
-  });
+  read_list<scenes::Walkway>(r, "walkways", "{wall, start_m, end_m, height_m, width_m}", p.walkways,
+                             [](core::MapReader& m) {
+                               scenes::Walkway w;
+                               w.wall = read_wall(m, w.wall);
+                               read_ends(m, w.start_m, w.end_m);
+                               w.height_m = m.positive("height_m", w.height_m);
+                               w.width_m = m.positive("width_m", w.width_m);
+                               return w;
+                             });
 }
 
 void read_warehouse(core::MapReader& r, scenes::WarehouseParams& p) {
@@ -250,7 +250,8 @@ void read_mesh_options(core::MapReader& r, scenes::MeshFileOptions& m, const std
 }
 
 scenes::SceneSpec parse_scene_document(const YAML::Node& root, const std::string& source) {
-  if (!root || root.IsNull()) throw core::ConfigError(source, 0, "", "expected a YAML map of scene fields, got an empty document");
+  if (!root || root.IsNull())
+    throw core::ConfigError(source, 0, "", "expected a YAML map of scene fields, got an empty document");
   scenes::SceneSpec spec;
   spec.warehouse = scenes::WarehouseParams{};
   core::MapReader r(source, root, "");
@@ -323,12 +324,12 @@ void read_scene_block(core::MapReader& r, scenes::SceneSpec& spec, const std::st
   r.reject_unknown();
 }
 
-
 scenes::SceneSpec preset_scene(const std::string& name) {
   const char* text = scenes::preset_yaml(name);
   if (!text) {
-    throw core::ConfigError(name, 0, "", "expected a preset name (one of " + joined(scenes::preset_names()) +
-                                       "), a SCENE.yaml or a mesh file");
+    throw core::ConfigError(
+        name, 0, "",
+        "expected a preset name (one of " + joined(scenes::preset_names()) + "), a SCENE.yaml or a mesh file");
   }
   const std::string source = "scenes/presets/" + name + ".yaml";
   scenes::SceneSpec spec = with_yaml_errors(source, [&] { return parse_scene_document(YAML::Load(text), source); });

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "granary/scenes/mesh_builder.hpp"
 #include "granary/core/units.hpp"
+#include "granary/scenes/mesh_builder.hpp"
 
 namespace granary::scenes {
 namespace {
@@ -24,9 +24,7 @@ Eigen::Vector3d ring(const SiloParams& p, double radius, double z, int i) {
 }
 
 // The radius at the foot of the grain's filling cone (or drawdown funnel).
-double cone_radius(const SiloParams& p) {
-  return std::abs(p.surface_cone_height_m) / std::tan(p.repose_angle_rad);
-}
+double cone_radius(const SiloParams& p) { return std::abs(p.surface_cone_height_m) / std::tan(p.repose_angle_rad); }
 
 // The grain surface's height at distance r from the axis.
 double grain_z(const SiloParams& p, double r) {
@@ -58,8 +56,8 @@ void add_grain(Scene& scene, const SiloParams& p) {
       if (r0 == 0.0) {
         scene.add_polygon({ring(p, 0.0, z0, 0), ring(p, r1, z1, i), ring(p, r1, z1, i + 1)}, truth);
       } else {
-        scene.add_polygon(
-            {ring(p, r0, z0, i), ring(p, r1, z1, i), ring(p, r1, z1, i + 1), ring(p, r0, z0, i + 1)}, truth);
+        scene.add_polygon({ring(p, r0, z0, i), ring(p, r1, z1, i), ring(p, r1, z1, i + 1), ring(p, r0, z0, i + 1)},
+                          truth);
       }
     }
   }
@@ -74,9 +72,9 @@ void add_shell(Scene& scene, const SiloParams& p) {
   const double z_bottom = -p.depth_below_m;
   const Eigen::Vector3d axis_point(0, 0, 0.5 * (z_top + z_bottom));
   for (int i = 0; i < n; ++i) {
-    add_planar_polygon_facing(scene, {ring(p, R, z_bottom, i), ring(p, R, z_bottom, i + 1), ring(p, R, z_top, i + 1),
-                                      ring(p, R, z_top, i)},
-                              axis_point, SemanticClass::kWall, 0);
+    add_planar_polygon_facing(
+        scene, {ring(p, R, z_bottom, i), ring(p, R, z_bottom, i + 1), ring(p, R, z_top, i + 1), ring(p, R, z_top, i)},
+        axis_point, SemanticClass::kWall, 0);
   }
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d apex(0, 0, z_top + p.roof_height_m);

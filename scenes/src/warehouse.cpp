@@ -28,28 +28,38 @@ void validate_on_wall(const WarehouseParams& p, WallSide side, double position_m
 
 std::string to_string(WallSide side) {
   switch (side) {
-    case WallSide::kSouth: return "south";
-    case WallSide::kNorth: return "north";
-    case WallSide::kEast: return "east";
-    case WallSide::kWest: return "west";
+    case WallSide::kSouth:
+      return "south";
+    case WallSide::kNorth:
+      return "north";
+    case WallSide::kEast:
+      return "east";
+    case WallSide::kWest:
+      return "west";
   }
   return "?";
 }
 
 std::string to_string(RoofShape shape) {
   switch (shape) {
-    case RoofShape::kPitched: return "pitched";
-    case RoofShape::kArched: return "arched";
-    case RoofShape::kFlat: return "flat";
+    case RoofShape::kPitched:
+      return "pitched";
+    case RoofShape::kArched:
+      return "arched";
+    case RoofShape::kFlat:
+      return "flat";
   }
   return "?";
 }
 
 std::string to_string(OpeningKind kind) {
   switch (kind) {
-    case OpeningKind::kDoor: return "door";
-    case OpeningKind::kWindow: return "window";
-    case OpeningKind::kVent: return "vent";
+    case OpeningKind::kDoor:
+      return "door";
+    case OpeningKind::kWindow:
+      return "window";
+    case OpeningKind::kVent:
+      return "vent";
   }
   return "?";
 }
@@ -59,8 +69,8 @@ void WarehouseParams::validate() const {
   require(width_m > 0 && std::isfinite(width_m) && width_m <= 500, "width_m", "a width in (0, 500] m");
   require(eave_height_m > 0 && std::isfinite(eave_height_m) && eave_height_m <= 100, "eave_height_m",
           "a height in (0, 100] m");
-  require(ridge_height_m >= eave_height_m && std::isfinite(ridge_height_m) && ridge_height_m <= 150,
-          "ridge_height_m", "a height not below eave_height_m");
+  require(ridge_height_m >= eave_height_m && std::isfinite(ridge_height_m) && ridge_height_m <= 150, "ridge_height_m",
+          "a height not below eave_height_m");
   require(roof_segments >= 2 && roof_segments <= 256, "roof_segments", "an integer in [2, 256]");
   require(truss_spacing_m == 0.0 || (truss_spacing_m >= 1.0 && truss_spacing_m < length_m), "truss_spacing_m",
           "0 (no trusses) or a spacing in [1 m, length_m)");
@@ -92,18 +102,18 @@ void WarehouseParams::validate() const {
   for (const auto& d : ducts) {
     require(d.radius_m > 0, "ducts.radius_m", "a positive radius");
     require((d.end_xy_m - d.start_xy_m).norm() > 0, "ducts", "distinct start and end");
-    require(inside_hall(*this, d.start_xy_m.x(), d.start_xy_m.y()) &&
-                inside_hall(*this, d.end_xy_m.x(), d.end_xy_m.y()),
-            "ducts", "ends inside the hall");
+    require(
+        inside_hall(*this, d.start_xy_m.x(), d.start_xy_m.y()) && inside_hall(*this, d.end_xy_m.x(), d.end_xy_m.y()),
+        "ducts", "ends inside the hall");
   }
   for (const auto& c : conveyors) {
     require(finite(c.start_m) && finite(c.end_m) && (c.end_m - c.start_m).norm() > 0.5, "conveyors",
             "distinct start and end, at least 0.5 m apart");
     require(inside_hall(*this, c.start_m.x(), c.start_m.y()) && inside_hall(*this, c.end_m.x(), c.end_m.y()),
             "conveyors", "ends inside the hall");
-    require(c.start_m.z() >= 0.3 && c.end_m.z() >= 0.3 && c.start_m.z() < ridge_height_m &&
-                c.end_m.z() < ridge_height_m,
-            "conveyors", "belt heights between 0.3 m and the ridge");
+    require(
+        c.start_m.z() >= 0.3 && c.end_m.z() >= 0.3 && c.start_m.z() < ridge_height_m && c.end_m.z() < ridge_height_m,
+        "conveyors", "belt heights between 0.3 m and the ridge");
     require(c.width_m > 0 && c.width_m < 5, "conveyors.width_m", "a width in (0, 5) m");
   }
   for (const auto& l : ladders) {
@@ -113,8 +123,7 @@ void WarehouseParams::validate() const {
   }
   for (const auto& l : lights) {
     require((l.size_m.array() > 0).all(), "lights.size_m", "positive sizes");
-    require(inside_hall(*this, l.center_m.x(), l.center_m.y()) && l.center_m.z() > 0 &&
-                l.center_m.z() < ridge_height_m,
+    require(inside_hall(*this, l.center_m.x(), l.center_m.y()) && l.center_m.z() > 0 && l.center_m.z() < ridge_height_m,
             "lights.center_m", "a point inside the hall, under the roof");
   }
   for (const auto& pipe : pipes) {

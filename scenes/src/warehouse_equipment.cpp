@@ -46,8 +46,8 @@ void add_equipment(Scene& scene, const WarehouseParams& p) {
   }
   for (const auto& cv : p.conveyors) add_conveyor(scene, p, cv, equipment++);
   for (const auto& l : p.lights) {
-    add_box(scene, Eigen::AlignedBox3d(l.center_m - l.size_m / 2, l.center_m + l.size_m / 2),
-            SemanticClass::kEquipment, equipment++, true);
+    add_box(scene, Eigen::AlignedBox3d(l.center_m - l.size_m / 2, l.center_m + l.size_m / 2), SemanticClass::kEquipment,
+            equipment++, true);
   }
   for (const auto& pipe : p.pipes) {
     add_cylinder(scene, pipe.start_m, pipe.end_m, pipe.radius_m, 12, SemanticClass::kEquipment, equipment++);

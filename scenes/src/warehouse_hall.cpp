@@ -10,9 +10,12 @@ namespace {
 
 double opening_depth_m(OpeningKind kind) {
   switch (kind) {
-    case OpeningKind::kDoor: return 0.15;
-    case OpeningKind::kVent: return 0.10;
-    case OpeningKind::kWindow: return 0.25;
+    case OpeningKind::kDoor:
+      return 0.15;
+    case OpeningKind::kVent:
+      return 0.10;
+    case OpeningKind::kWindow:
+      return 0.25;
   }
   return 0.1;
 }
@@ -56,10 +59,9 @@ void add_wall_cells(Scene& scene, const WarehouseParams& p, const WallFrame& w, 
       bool in_hole = false;
       for (const auto& h : holes) in_hole |= uc > h.u0 && uc < h.u1 && vc > h.v0 && vc < h.v1;
       if (in_hole) continue;
-      add_polygon_on_plane(scene,
-                           {w.at(us[i], vs[j]), w.at(us[i + 1], vs[j]), w.at(us[i + 1], vs[j + 1]),
-                            w.at(us[i], vs[j + 1])},
-                           SemanticClass::kWall, instance, plane_id);
+      add_polygon_on_plane(
+          scene, {w.at(us[i], vs[j]), w.at(us[i + 1], vs[j]), w.at(us[i + 1], vs[j + 1]), w.at(us[i], vs[j + 1])},
+          SemanticClass::kWall, instance, plane_id);
     }
   }
 }
@@ -106,14 +108,30 @@ WallFrame wall_frame(const WarehouseParams& p, WallSide side) {
   const double hy = p.width_m / 2;
   WallFrame w;
   switch (side) {
-    case WallSide::kSouth: w.origin = {0, -hy, 0}; w.inward = Eigen::Vector3d::UnitY(); w.half_length_m = hx; break;
-    case WallSide::kNorth: w.origin = {0, hy, 0}; w.inward = -Eigen::Vector3d::UnitY(); w.half_length_m = hx; break;
-    case WallSide::kEast: w.origin = {hx, 0, 0}; w.inward = -Eigen::Vector3d::UnitX(); w.half_length_m = hy; break;
-    case WallSide::kWest: w.origin = {-hx, 0, 0}; w.inward = Eigen::Vector3d::UnitX(); w.half_length_m = hy; break;
+    case WallSide::kSouth:
+      w.origin = {0, -hy, 0};
+      w.inward = Eigen::Vector3d::UnitY();
+      w.half_length_m = hx;
+      break;
+    case WallSide::kNorth:
+      w.origin = {0, hy, 0};
+      w.inward = -Eigen::Vector3d::UnitY();
+      w.half_length_m = hx;
+      break;
+    case WallSide::kEast:
+      w.origin = {hx, 0, 0};
+      w.inward = -Eigen::Vector3d::UnitX();
+      w.half_length_m = hy;
+      break;
+    case WallSide::kWest:
+      w.origin = {-hx, 0, 0};
+      w.inward = Eigen::Vector3d::UnitX();
+      w.half_length_m = hy;
+      break;
   }
   w.along = Eigen::Vector3d::UnitZ().cross(w.inward);
-  const Eigen::Vector3d axis = (side == WallSide::kSouth || side == WallSide::kNorth) ? Eigen::Vector3d::UnitX()
-                                                                                     : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d axis =
+      (side == WallSide::kSouth || side == WallSide::kNorth) ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   w.axis_sign = w.along.dot(axis);
   return w;
 }

@@ -57,8 +57,8 @@ int add_trusses(Scene& scene, const WarehouseParams& p, int first_instance) {
       // Rafters stop a section short of the walls: their ends would poke through at the eaves.
       const double ya = k == 0 ? a.x() + t : a.x();
       const double yb = k + 2 == profile.size() ? b.x() - t : b.x();
-      add_beam(scene, {x, ya, a.y() - t / 2 - 0.01}, {x, yb, b.y() - t / 2 - 0.01}, t, t, up,
-               SemanticClass::kStructure, structure);
+      add_beam(scene, {x, ya, a.y() - t / 2 - 0.01}, {x, yb, b.y() - t / 2 - 0.01}, t, t, up, SemanticClass::kStructure,
+               structure);
       if (k > 0 && a.y() - h > 2 * t) {
         add_beam(scene, {x, a.x(), h}, {x, a.x(), a.y() - t}, t * 0.6, t * 0.6, Eigen::Vector3d::UnitX(),
                  SemanticClass::kStructure, structure);
@@ -122,8 +122,9 @@ int add_walkways(Scene& scene, const WarehouseParams& p, int first_instance) {
     double u1 = w.axis_sign * wk.end_m;
     if (u0 > u1) std::swap(u0, u1);
     const double deck = 0.1;
-    add_beam(scene, w.at(u0, wk.height_m - deck / 2, -wk.width_m / 2), w.at(u1, wk.height_m - deck / 2, -wk.width_m / 2),
-             wk.width_m, deck, up, SemanticClass::kStructure, structure);
+    add_beam(scene, w.at(u0, wk.height_m - deck / 2, -wk.width_m / 2),
+             w.at(u1, wk.height_m - deck / 2, -wk.width_m / 2), wk.width_m, deck, up, SemanticClass::kStructure,
+             structure);
     const double rail = wk.width_m - 0.05;
     add_beam(scene, w.at(u0, wk.height_m + 1.0, -rail), w.at(u1, wk.height_m + 1.0, -rail), 0.05, 0.05, up,
              SemanticClass::kStructure, structure);

@@ -13,9 +13,12 @@ namespace {
 std::unique_ptr<const detail::PatternBeams> pattern_beams(const LidarModel& model, const AzimuthWindow& window,
                                                           bool avx512) {
   switch (model.pattern) {
-    case ScanPattern::kSpinning: return detail::spinning_beams(model.spinning, window, avx512);
-    case ScanPattern::kRisley: return detail::risley_beams(model.risley, window, avx512);
-    default: return detail::table_beams(model.table, window);
+    case ScanPattern::kSpinning:
+      return detail::spinning_beams(model.spinning, window, avx512);
+    case ScanPattern::kRisley:
+      return detail::risley_beams(model.risley, window, avx512);
+    default:
+      return detail::table_beams(model.table, window);
   }
 }
 

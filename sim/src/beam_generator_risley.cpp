@@ -60,8 +60,8 @@ struct RisleyPass1 {
   const double* ex;  // emitter offsets
   const double* ey;
   std::size_t emitters;
-  double dev1, dev2;            // the prisms' deviations
-  double cw1, sw1, cw2, sw2;    // one shot's rotation of each
+  double dev1, dev2;          // the prisms' deviations
+  double cw1, sw1, cw2, sw2;  // one shot's rotation of each
   double shot_dt_s;
 };
 struct PrismState {
@@ -101,9 +101,11 @@ void risley_pass1_portable(const RisleyPass1& k, PrismState& state, int m, float
 #if defined(__x86_64__) && defined(__GNUC__)
 // One shot's emitters [st.emitter, st.emitter + popcount(mask)), their offsets in x and y, into
 // u, v, time_s and ring.
-GRANARY_AVX512_TARGET __attribute__((always_inline)) inline void risley_shot_avx512(
-    const RisleyPass1& k, const PrismState& st, __mmask8 mask, __m512d x, __m512d y, float* u, float* v,
-    float* time_s, std::uint16_t* ring) {
+GRANARY_AVX512_TARGET __attribute__((always_inline)) inline void risley_shot_avx512(const RisleyPass1& k,
+                                                                                    const PrismState& st, __mmask8 mask,
+                                                                                    __m512d x, __m512d y, float* u,
+                                                                                    float* v, float* time_s,
+                                                                                    std::uint16_t* ring) {
   const double p1 = k.dev1 * st.c1, p2 = k.dev2 * st.c2, q1 = k.dev1 * st.s1, q2 = k.dev2 * st.s2;
   const float t = static_cast<float>(static_cast<double>(st.shot) * k.shot_dt_s);
   const __m512d uu = _mm512_add_pd(_mm512_add_pd(x, _mm512_set1_pd(p1)), _mm512_set1_pd(p2));
@@ -165,8 +167,8 @@ __attribute__((always_inline)) inline void risley_directions(const float* u, con
 void risley_directions_portable(const float* u, const float* v, int m, float* axial, float* across1, float* across2) {
   risley_directions(u, v, m, axial, across1, across2);
 }
-GRANARY_AVX512_TARGET void risley_directions_avx512(const float* u, const float* v, int m, float* axial,
-                                                    float* across1, float* across2) {
+GRANARY_AVX512_TARGET void risley_directions_avx512(const float* u, const float* v, int m, float* axial, float* across1,
+                                                    float* across2) {
   risley_directions(u, v, m, axial, across1, across2);
 }
 
@@ -233,8 +235,8 @@ class RisleyBeams final : public PatternBeams {
     const double a1 = 2 * core::kPi * r.prism1.rate_hz * t0 + r.prism1.phase_rad;
     const double a2 = 2 * core::kPi * r.prism2.rate_hz * t0 + r.prism2.phase_rad;
     PrismState st{std::cos(a1), std::sin(a1), std::cos(a2), std::sin(a2), shot, emitter};
-    const RisleyPass1 pass1{emitter_x_.data(), emitter_y_.data(), emitters_, dev1_, dev2_, step1_.x(), step1_.y(),
-                            step2_.x(), step2_.y(), shot_dt_s_};
+    const RisleyPass1 pass1{emitter_x_.data(), emitter_y_.data(), emitters_,  dev1_,      dev2_,
+                            step1_.x(),        step1_.y(),        step2_.x(), step2_.y(), shot_dt_s_};
     const bool wide_pass1 = avx512_ && emitters_ >= 2 && emitters_ <= 8;  // one emitter: a lane a shot, no gain
     // Pass 1: the rotating deflections, a recurrence shot by shot (its products once a shot);
     // pass 2: the directions, independent polynomials the compiler vectorises.
@@ -274,7 +276,7 @@ class RisleyBeams final : public PatternBeams {
   double shot_dt_s_ = 0.0;
   double dev1_ = 0.0, dev2_ = 0.0;
   Eigen::Vector2d step1_ = Eigen::Vector2d::UnitX(), step2_ = Eigen::Vector2d::UnitX();  // per shot
-  std::vector<std::size_t> table_index_;  // a window's beams
+  std::vector<std::size_t> table_index_;                                                 // a window's beams
 };
 
 }  // namespace

@@ -14,11 +14,10 @@ namespace {
 // vectorise it. Also built for AVX-512, as the Risley directions are.
 __attribute__((always_inline)) inline void spinning_column(const float* __restrict laser_cos,
                                                            const float* __restrict laser_sin,
-                                                           const std::uint16_t* __restrict laser_ring,
-                                                           float column_cos, float column_sin, float time, int run,
-                                                           float* __restrict dx, float* __restrict dy,
-                                                           float* __restrict dz, float* __restrict time_s,
-                                                           std::uint16_t* __restrict ring) {
+                                                           const std::uint16_t* __restrict laser_ring, float column_cos,
+                                                           float column_sin, float time, int run, float* __restrict dx,
+                                                           float* __restrict dy, float* __restrict dz,
+                                                           float* __restrict time_s, std::uint16_t* __restrict ring) {
   for (int i = 0; i < run; ++i) {
     dx[i] = laser_cos[i] * column_cos;
     dy[i] = laser_cos[i] * column_sin;
@@ -33,9 +32,9 @@ void spinning_column_portable(const float* laser_cos, const float* laser_sin, co
   spinning_column(laser_cos, laser_sin, laser_ring, column_cos, column_sin, time, run, dx, dy, dz, time_s, ring);
 }
 GRANARY_AVX512_TARGET void spinning_column_avx512(const float* laser_cos, const float* laser_sin,
-                                                  const std::uint16_t* laser_ring, float column_cos,
-                                                  float column_sin, float time, int run, float* dx, float* dy,
-                                                  float* dz, float* time_s, std::uint16_t* ring) {
+                                                  const std::uint16_t* laser_ring, float column_cos, float column_sin,
+                                                  float time, int run, float* dx, float* dy, float* dz, float* time_s,
+                                                  std::uint16_t* ring) {
   spinning_column(laser_cos, laser_sin, laser_ring, column_cos, column_sin, time, run, dx, dy, dz, time_s, ring);
 }
 

@@ -205,8 +205,8 @@ __attribute__((always_inline)) inline void trace_packet(const RayCaster& caster,
 // Dust in the air before the first surface (or the range cap): with probability
 // 1 - exp(-rate x free path) an echo at a uniform range along it, ahead of the surface's echoes
 // and as many of them as the sensor still keeps. Returns the beam's echoes.
-__attribute__((always_inline)) inline int add_dust_echo(const ScanSetup& s, const LidarPhysics& p,
-                                                        std::uint64_t base, Echo* echoes, int count) {
+__attribute__((always_inline)) inline int add_dust_echo(const ScanSetup& s, const LidarPhysics& p, std::uint64_t base,
+                                                        Echo* echoes, int count) {
   const double surface = count > 0 ? echoes[0].range_m : s.cap;
   const double free_path = std::max(0.0, surface - p.min_range_m);
   if (!(fast_uniform01(s.seed, base + kDustHit) < -std::expm1(-p.dust_rate_per_m * free_path))) return count;
@@ -222,9 +222,8 @@ __attribute__((always_inline)) inline int add_dust_echo(const ScanSetup& s, cons
 
 // Beam k's echoes (at most max_returns, and so 3) from its sub-rays' hits, by the return rule,
 // then the dust's; `base` is its draws' counter.
-__attribute__((always_inline)) inline int beam_echoes(const ScanSetup& s, const LidarPhysics& p,
-                                                      const SubrayHits& hits, int k, std::uint64_t base,
-                                                      Echo* echoes) {
+__attribute__((always_inline)) inline int beam_echoes(const ScanSetup& s, const LidarPhysics& p, const SubrayHits& hits,
+                                                      int k, std::uint64_t base, Echo* echoes) {
   int count = 0;
   if (s.subrays == 1) {
     if (hits.face[k][0] >= 0) echoes[count++] = {hits.range[k][0], hits.face[k][0], hits.cos_incidence[k][0]};
@@ -271,8 +270,8 @@ __attribute__((always_inline)) inline core::LidarPoint* write_echo_points(const 
 }  // namespace
 
 std::size_t trace_general_block(const RayCaster& caster, const ScanRequest& request, const ScanSetup& s,
-                                const BlockBeams& beams, std::size_t first_beam, std::size_t count,
-                                RTCRayHit16& rh, BlockHits& hits, core::LidarPoint* out) {
+                                const BlockBeams& beams, std::size_t first_beam, std::size_t count, RTCRayHit16& rh,
+                                BlockHits& hits, core::LidarPoint* out) {
   const LidarPhysics& p = *s.physics;
   const BlockPose pose{request.T_world_sensor.linear().cast<float>(),
                        request.T_world_sensor.translation().cast<float>(), request.motion.moving(),

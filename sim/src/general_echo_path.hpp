@@ -7,10 +7,10 @@
 
 #include <cstddef>
 
+#include "block_trace.hpp"
 #include "granary/core/lidar_point.hpp"
 #include "granary/sim/embree_scene.hpp"
 #include "granary/sim/lidar_simulator.hpp"
-#include "block_trace.hpp"
 
 namespace granary::sim::detail {
 
@@ -19,7 +19,7 @@ namespace granary::sim::detail {
 // packet path; any other writes the block's points at `out` (room for count x echoes_per_beam)
 // in scan order and returns how many it wrote.
 std::size_t trace_general_block(const RayCaster& caster, const ScanRequest& request, const ScanSetup& s,
-                                const BlockBeams& beams, std::size_t first_beam, std::size_t count,
-                                RTCRayHit16& rh, BlockHits& hits, core::LidarPoint* out);
+                                const BlockBeams& beams, std::size_t first_beam, std::size_t count, RTCRayHit16& rh,
+                                BlockHits& hits, core::LidarPoint* out);
 
 }  // namespace granary::sim::detail

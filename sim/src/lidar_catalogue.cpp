@@ -7,8 +7,8 @@
 #include <set>
 #include <sstream>
 
-#include "granary/scenes/semantic_class.hpp"
 #include "granary/core/pose.hpp"
+#include "granary/scenes/semantic_class.hpp"
 
 namespace granary::sim {
 namespace {
@@ -16,8 +16,8 @@ namespace {
 void read_physics(core::MapReader& f, LidarPhysics& p) {
   p.min_range_m = f.non_negative("min_range_m", p.min_range_m);
   p.max_range_m = f.positive("max_range_m", p.max_range_m);
-  p.max_range_reflectivity = f.number("max_range_reflectivity", p.max_range_reflectivity, 1e-6, 1.0,
-                                      "a reflectivity in (0, 1]");
+  p.max_range_reflectivity =
+      f.number("max_range_reflectivity", p.max_range_reflectivity, 1e-6, 1.0, "a reflectivity in (0, 1]");
   p.range_cap_m = f.positive("range_cap_m", std::max(p.range_cap_m, p.max_range_m));
   p.range_noise_sigma_m = f.non_negative("range_noise_sigma_m", p.range_noise_sigma_m);
   p.range_noise_per_m = f.non_negative("range_noise_per_m", p.range_noise_per_m);
@@ -31,17 +31,21 @@ void read_physics(core::MapReader& f, LidarPhysics& p) {
     for (const auto& kv : n) {
       const auto c = scenes::semantic_class_from_string(kv.first.Scalar());
       if (!c) r.fail_at(kv.first, r.field(kv.first.Scalar()), "expected a semantic class name (docs/scenes.md)");
-      p.reflectivity[static_cast<int>(*c)] =
-          r.number(kv.first.Scalar(), 0.0, 0.0, 1.0, "a reflectivity in [0, 1]");
+      p.reflectivity[static_cast<int>(*c)] = r.number(kv.first.Scalar(), 0.0, 0.0, 1.0, "a reflectivity in [0, 1]");
     }
   }
-  p.beam_divergence_rad = core::deg_to_rad(f.non_negative("beam_divergence_deg", core::rad_to_deg(p.beam_divergence_rad)));
+  p.beam_divergence_rad =
+      core::deg_to_rad(f.non_negative("beam_divergence_deg", core::rad_to_deg(p.beam_divergence_rad)));
   p.divergence_subrays = f.integer("divergence_subrays", p.divergence_subrays, 2, 16);
   const std::string rule = f.text("return_rule", to_string(p.return_rule));
-  if (rule == "first") p.return_rule = ReturnRule::kFirst;
-  else if (rule == "strongest") p.return_rule = ReturnRule::kStrongest;
-  else if (rule == "mean") p.return_rule = ReturnRule::kMean;
-  else f.fail("return_rule", "expected one of first, strongest, mean, got '" + rule + "'");
+  if (rule == "first")
+    p.return_rule = ReturnRule::kFirst;
+  else if (rule == "strongest")
+    p.return_rule = ReturnRule::kStrongest;
+  else if (rule == "mean")
+    p.return_rule = ReturnRule::kMean;
+  else
+    f.fail("return_rule", "expected one of first, strongest, mean, got '" + rule + "'");
   p.echo_separation_m = f.positive("echo_separation_m", p.echo_separation_m);
   p.dust_rate_per_m = f.non_negative("dust_rate_per_m", p.dust_rate_per_m);
   p.dust_intensity = f.non_negative("dust_intensity", p.dust_intensity);
@@ -55,7 +59,8 @@ void validated_model(const core::MapReader& f, const LidarModel& m) {
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
     const auto colon = what.find(": expected ");
-    const std::string key = colon == std::string::npos ? "" : what.substr(what.find('.') + 1, colon - what.find('.') - 1);
+    const std::string key =
+        colon == std::string::npos ? "" : what.substr(what.find('.') + 1, colon - what.find('.') - 1);
     f.fail(key, colon == std::string::npos ? what : what.substr(colon + 2));
   }
 }
@@ -110,7 +115,8 @@ LidarModel read_model(core::MapReader& f, const std::string& name, const std::st
       const int count = u.integer("count", 0, 2, 65535);
       if (!(hi > lo) || count == 0) u.fail("max_deg", "expected min_deg < max_deg and a count of at least 2");
       u.reject_unknown();
-      for (int i = 0; i < count; ++i) m.spinning.elevations_rad.push_back(core::deg_to_rad(lo + (hi - lo) * i / (count - 1)));
+      for (int i = 0; i < count; ++i)
+        m.spinning.elevations_rad.push_back(core::deg_to_rad(lo + (hi - lo) * i / (count - 1)));
     }
     m.spinning.columns = f.integer("columns", m.spinning.columns, 1, 1 << 20);
     m.spinning.period_s = f.positive("period_s", m.spinning.period_s);
@@ -132,7 +138,8 @@ LidarModel read_model(core::MapReader& f, const std::string& name, const std::st
       p.reject_unknown();
     }
     const std::string boresight = f.text("boresight", "x");
-    if (boresight != "x" && boresight != "z") f.fail("boresight", "expected x (forward) or z (up), got '" + boresight + "'");
+    if (boresight != "x" && boresight != "z")
+      f.fail("boresight", "expected x (forward) or z (up), got '" + boresight + "'");
     m.risley.boresight = boresight == "z" ? RisleyPattern::Boresight::kZ : RisleyPattern::Boresight::kX;
     if (f.has("emitter_offsets_deg")) {
       const YAML::Node list = f.node("emitter_offsets_deg");
@@ -241,8 +248,9 @@ LidarModel resolve_lidar_model(const std::string& name_or_path, const std::strin
   }
   std::string names;
   for (const auto& n : lidar_model_names()) names += (names.empty() ? "" : ", ") + n;
-  throw core::ConfigError(file, line, field,
-                    "expected one of " + names + ", or a model .yaml / pattern .csv path, got '" + name_or_path + "'");
+  throw core::ConfigError(
+      file, line, field,
+      "expected one of " + names + ", or a model .yaml / pattern .csv path, got '" + name_or_path + "'");
 }
 
 void apply_lidar_overrides(LidarModel& model, const YAML::Node& overrides, const std::string& file,
@@ -251,9 +259,12 @@ void apply_lidar_overrides(LidarModel& model, const YAML::Node& overrides, const
   try {
     if (f.has("integration_time_s")) {
       const double t = f.positive("integration_time_s", 0.1);
-      if (model.pattern == ScanPattern::kRisley) model.risley.integration_time_s = t;
-      else if (model.pattern == ScanPattern::kTable) model.table.integration_time_s = t;
-      else f.fail("integration_time_s", "expected a Risley or pattern-table model (spinning ones have period_s)");
+      if (model.pattern == ScanPattern::kRisley)
+        model.risley.integration_time_s = t;
+      else if (model.pattern == ScanPattern::kTable)
+        model.table.integration_time_s = t;
+      else
+        f.fail("integration_time_s", "expected a Risley or pattern-table model (spinning ones have period_s)");
     }
     if (f.has("columns")) {
       if (model.pattern != ScanPattern::kSpinning) f.fail("columns", "expected a spinning model");

@@ -36,8 +36,7 @@ void LidarPhysics::validate(const std::string& name) const {
   for (double r : reflectivity) require(r >= 0 && r <= 1, name, "reflectivity", "values in [0, 1]");
   require(beam_divergence_rad >= 0 && beam_divergence_rad < 0.1, name, "beam_divergence_deg",
           "a non-negative angle below 5.7 deg");
-  require(divergence_subrays >= 2 && divergence_subrays <= 16, name, "divergence_subrays",
-          "between 2 and 16 sub-rays");
+  require(divergence_subrays >= 2 && divergence_subrays <= 16, name, "divergence_subrays", "between 2 and 16 sub-rays");
   require(echo_separation_m > 0, name, "echo_separation_m", "a positive distance");
   require(dust_rate_per_m >= 0 && dust_rate_per_m < 10, name, "dust_rate_per_m", "a rate in [0, 10) per metre");
   require(max_returns >= 1 && max_returns <= 3, name, "max_returns", "1, 2 or 3");
@@ -45,9 +44,12 @@ void LidarPhysics::validate(const std::string& name) const {
 
 std::string to_string(ReturnRule rule) {
   switch (rule) {
-    case ReturnRule::kFirst: return "first";
-    case ReturnRule::kStrongest: return "strongest";
-    default: return "mean";
+    case ReturnRule::kFirst:
+      return "first";
+    case ReturnRule::kStrongest:
+      return "strongest";
+    default:
+      return "mean";
   }
 }
 
@@ -55,8 +57,8 @@ void LidarModel::validate() const {
   require(!name.empty(), "lidar", "name", "a non-empty name");
   physics.validate(name);
   if (pattern == ScanPattern::kSpinning) {
-    require(!spinning.elevations_rad.empty() && spinning.elevations_rad.size() <= 65535, name,
-            "elevations_deg", "between 1 and 65535 lasers");
+    require(!spinning.elevations_rad.empty() && spinning.elevations_rad.size() <= 65535, name, "elevations_deg",
+            "between 1 and 65535 lasers");
     for (double e : spinning.elevations_rad) {
       require(std::abs(e) < core::kPi / 2, name, "elevations_deg", "angles strictly within (-90, 90)");
     }

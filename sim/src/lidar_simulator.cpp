@@ -12,10 +12,10 @@
 #include <memory>
 #include <vector>
 
-#include "granary/sim/random.hpp"
 #include "block_schedule.hpp"
 #include "block_trace.hpp"
 #include "general_echo_path.hpp"
+#include "granary/sim/random.hpp"
 
 namespace granary::sim {
 namespace {
@@ -75,9 +75,9 @@ void trace_still_block_portable(const RayCaster& caster, const float* R, const f
                                 const float* dy, const float* dz, int beams, RTCRayHit16& rh, BlockHits& hits) {
   trace_still_block(caster, R, o, far, dx, dy, dz, beams, rh, hits);
 }
-GRANARY_AVX512_TARGET void trace_still_block_avx512(const RayCaster& caster, const float* R, const float* o,
-                                                    float far, const float* dx, const float* dy, const float* dz,
-                                                    int beams, RTCRayHit16& rh, BlockHits& hits) {
+GRANARY_AVX512_TARGET void trace_still_block_avx512(const RayCaster& caster, const float* R, const float* o, float far,
+                                                    const float* dx, const float* dy, const float* dz, int beams,
+                                                    RTCRayHit16& rh, BlockHits& hits) {
   trace_still_block(caster, R, o, far, dx, dy, dz, beams, rh, hits);
 }
 
@@ -104,8 +104,8 @@ void trace_still(const RayCaster& caster, const ScanRequest& request, const Scan
   const Eigen::Vector3f o = request.T_world_sensor.translation().cast<float>();
   const float rows[9] = {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)};
   const float origin[3] = {o.x(), o.y(), o.z()};
-  const auto trace = request.simd == Simd::kAuto && avx512_path_available() ? trace_still_block_avx512
-                                                                             : trace_still_block_portable;
+  const auto trace =
+      request.simd == Simd::kAuto && avx512_path_available() ? trace_still_block_avx512 : trace_still_block_portable;
   trace(caster, rows, origin, s.far, block.dx, block.dy, block.dz, static_cast<int>(beams), rh, hits);
 }
 
@@ -114,10 +114,11 @@ void single_echo_block_points(const ScanSetup& s, const BlockBeams& block, const
                               std::size_t first_beam, std::size_t beams, const BlockCarver& carve,
                               const BlockPlacer& placer) {
   placer.prefetch();  // the block is traced: its place is asked for within the microsecond
-  const PacketLanes lanes{hits.t,     hits.ng_x, hits.ng_y, hits.ng_z,  hits.dir_x, hits.dir_y,
-                          hits.dir_z, hits.geom, hits.prim, block.dx,   block.dy,   block.dz,
-                          block.time, block.ring, first_beam, static_cast<int>(beams), carve.rest(),
-                          carve.rest_bytes()};
+  const PacketLanes lanes{hits.t,       hits.ng_x,         hits.ng_y,  hits.ng_z,
+                          hits.dir_x,   hits.dir_y,        hits.dir_z, hits.geom,
+                          hits.prim,    block.dx,          block.dy,   block.dz,
+                          block.time,   block.ring,        first_beam, static_cast<int>(beams),
+                          carve.rest(), carve.rest_bytes()};
   s.packet_points(s, lanes, placer);
 }
 
@@ -205,13 +206,16 @@ void simulate_scan_into(const RayCaster& caster, const scenes::Scene& /*scene*/,
   // Blocks are taken in scan order, one at a time, by as many workers as the arena has.
   BlockChain chain(layout, scan.points.data(), s.echoes_per_beam);
   std::atomic<std::size_t> next_block{0};
-  tbb::parallel_for(tbb::blocked_range<int>(0, workers, 1), [&](const tbb::blocked_range<int>&) {
-    for (std::size_t b = next_block.fetch_add(1); b < layout.blocks; b = next_block.fetch_add(1)) {
-      BlockTurn turn(chain, b);
-      trace_block(caster, gen, request, s, layout.first(b), layout.size(b), turn.placer());
-      turn.done();
-    }
-  }, tbb::simple_partitioner());
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, workers, 1),
+      [&](const tbb::blocked_range<int>&) {
+        for (std::size_t b = next_block.fetch_add(1); b < layout.blocks; b = next_block.fetch_add(1)) {
+          BlockTurn turn(chain, b);
+          trace_block(caster, gen, request, s, layout.first(b), layout.size(b), turn.placer());
+          turn.done();
+        }
+      },
+      tbb::simple_partitioner());
   const std::size_t size = chain.size();
   scan.points.resize(size);
   scan.width = static_cast<std::uint32_t>(size);

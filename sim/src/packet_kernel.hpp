@@ -70,9 +70,9 @@ struct ScanSetup {
   bool dust;
   bool dropout;  // physics->dropout, one load away in the echo loops instead of two
   bool noisy;
-  float sigma0, sigma_per_m;  // range noise sigma(r) = sigma0 + sigma_per_m * r
-  int echoes_per_beam;  // output slots per beam
-  bool single_echo;     // no sub-rays, no dust: the fast path
+  float sigma0, sigma_per_m;   // range noise sigma(r) = sigma0 + sigma_per_m * r
+  int echoes_per_beam;         // output slots per beam
+  bool single_echo;            // no sub-rays, no dust: the fast path
   PacketPoints packet_points;  // its implementation: single_echo_points or its AVX-512 twin
   std::uint64_t seed;
   const float* normal_pairs;  // random.hpp's normal_quantile_pairs()
@@ -86,8 +86,8 @@ namespace half_power_terms {
 constexpr float kLn2 = 0.693147182f;
 constexpr float kSqrtHalf = 0.707106781f;
 constexpr int kDegree = 7;
-inline constexpr float kInverseFactorial[kDegree + 1] = {1.0f,         1.0f,          1.0f / 2,      1.0f / 6,
-                                                         1.0f / 24,    1.0f / 120,    1.0f / 720,    1.0f / 5040};
+inline constexpr float kInverseFactorial[kDegree + 1] = {1.0f,      1.0f,       1.0f / 2,   1.0f / 6,
+                                                         1.0f / 24, 1.0f / 120, 1.0f / 720, 1.0f / 5040};
 }  // namespace half_power_terms
 
 // Dropout draws only where the signal margin (r_max / r)^2 is below this: beyond, the loss
@@ -162,8 +162,8 @@ struct PacketLanes {
   const float* dz;
   const float* time;
   const std::uint16_t* ring;
-  std::size_t first;  // the block's first beam index in the scan
-  int n;              // beams, at most kMaxBlockBeams
+  std::size_t first;          // the block's first beam index in the scan
+  int n;                      // beams, at most kMaxBlockBeams
   unsigned char* scratch;     // room for the physics' own arrays (BlockCarver), at least
   std::size_t scratch_bytes;  // kPhysicsScratchBytes long
 };

@@ -79,10 +79,11 @@ void write_points(const ScanSetup& s, const PacketLanes& block, const BlockRetur
     const FaceRecord& f1 = s.faces[lanes > 1 ? in.face[q + 1] : 0];
     const FaceRecord& f2 = s.faces[lanes > 2 ? in.face[q + 2] : 0];
     const FaceRecord& f3 = s.faces[lanes > 3 ? in.face[q + 3] : 0];
-    __m128 rings = _mm_castsi128_ps(_mm_unpacklo_epi16(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(ring + q)), zero));
+    __m128 rings =
+        _mm_castsi128_ps(_mm_unpacklo_epi16(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(ring + q)), zero));
     __m128 times = _mm_loadu_ps(tm + q);
-    const __m128i words = _mm_set_epi32(static_cast<int>(f3.word), static_cast<int>(f2.word),
-                                        static_cast<int>(f1.word), static_cast<int>(f0.word));
+    const __m128i words = _mm_set_epi32(static_cast<int>(f3.word), static_cast<int>(f2.word), static_cast<int>(f1.word),
+                                        static_cast<int>(f0.word));
     __m128 label_words = _mm_castsi128_ps(_mm_and_si128(words, _mm_set1_epi32(0xff)));
     __m128 plane_words = _mm_castsi128_ps(_mm_srai_epi32(words, 8));
     _MM_TRANSPOSE4_PS(rings, times, label_words, plane_words);

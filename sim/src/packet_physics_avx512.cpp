@@ -57,8 +57,10 @@ inline Bits16 counter_bits16(std::uint64_t seed, std::uint64_t first_beam, std::
 
 // (bits >> shift) & mask of the sixteen lanes, as sixteen exact floats (values below 2^24).
 inline __m512 field16(const Bits16& b, int shift, std::uint64_t mask) {
-  const __m256i lo = _mm512_cvtepi64_epi32(_mm512_and_si512(_mm512_srl_epi64(b.lo, _mm_cvtsi32_si128(shift)), u64(mask)));
-  const __m256i hi = _mm512_cvtepi64_epi32(_mm512_and_si512(_mm512_srl_epi64(b.hi, _mm_cvtsi32_si128(shift)), u64(mask)));
+  const __m256i lo =
+      _mm512_cvtepi64_epi32(_mm512_and_si512(_mm512_srl_epi64(b.lo, _mm_cvtsi32_si128(shift)), u64(mask)));
+  const __m256i hi =
+      _mm512_cvtepi64_epi32(_mm512_and_si512(_mm512_srl_epi64(b.hi, _mm_cvtsi32_si128(shift)), u64(mask)));
   return _mm512_cvtepi32_ps(_mm512_inserti64x4(_mm512_castsi256_si512(lo), hi, 1));
 }
 
@@ -104,7 +106,8 @@ inline __m512 normal16(const Bits16& b, const float* pairs) {
 inline __m512 half_power16(__m512 margin) {
   using namespace half_power_terms;
   const __m512 whole = _mm512_roundscale_ps(margin, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-  const __m512 y = _mm512_mul_ps(_mm512_sub_ps(_mm512_sub_ps(margin, whole), _mm512_set1_ps(0.5f)), _mm512_set1_ps(-kLn2));
+  const __m512 y =
+      _mm512_mul_ps(_mm512_sub_ps(_mm512_sub_ps(margin, whole), _mm512_set1_ps(0.5f)), _mm512_set1_ps(-kLn2));
   __m512 e = _mm512_set1_ps(kInverseFactorial[kDegree]);
   for (int k = kDegree - 1; k >= 0; --k) e = _mm512_add_ps(_mm512_mul_ps(e, y), _mm512_set1_ps(kInverseFactorial[k]));
   // 2^-whole, built from its exponent bits (whole <= 64 here: a normal float).
@@ -154,9 +157,10 @@ inline PacketState reach(const ScanSetup& s, const PacketLanes& in, int at, floa
   const __m512i face_word = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), st.hit, face, s.faces, 4);
   const __m512i label = label_of(face_word);
   // cos(incidence) from Embree's normal, as return_physics.hpp's cos_incidence().
-  const __m512 nx = _mm512_loadu_ps(in.ng_x + at), ny = _mm512_loadu_ps(in.ng_y + at), nz = _mm512_loadu_ps(in.ng_z + at);
-  const __m512 norm = _mm512_sqrt_ps(
-      _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(nx, nx), _mm512_mul_ps(ny, ny)), _mm512_mul_ps(nz, nz)));
+  const __m512 nx = _mm512_loadu_ps(in.ng_x + at), ny = _mm512_loadu_ps(in.ng_y + at),
+               nz = _mm512_loadu_ps(in.ng_z + at);
+  const __m512 norm =
+      _mm512_sqrt_ps(_mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(nx, nx), _mm512_mul_ps(ny, ny)), _mm512_mul_ps(nz, nz)));
   const __m512 dot = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(nx, _mm512_loadu_ps(in.dir_x + at)),
                                                  _mm512_mul_ps(ny, _mm512_loadu_ps(in.dir_y + at))),
                                    _mm512_mul_ps(nz, _mm512_loadu_ps(in.dir_z + at)));
@@ -164,8 +168,8 @@ inline PacketState reach(const ScanSetup& s, const PacketLanes& in, int at, floa
       _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(norm, _mm512_setzero_ps(), _CMP_GT_OQ),
                           _mm512_min_ps(_mm512_set1_ps(1.0f), _mm512_div_ps(_mm512_abs_ps(dot), norm)));
   const __m512i class_index = _mm512_min_epu32(label, _mm512_set1_epi32(kMaxClasses));
-  const __m512 rho = _mm512_permutex2var_ps(_mm512_load_ps(s.reflectivity), class_index,
-                                            _mm512_load_ps(s.reflectivity + 16));
+  const __m512 rho =
+      _mm512_permutex2var_ps(_mm512_load_ps(s.reflectivity), class_index, _mm512_load_ps(s.reflectivity + 16));
   const __m512 signal = _mm512_mul_ps(rho, cos_incidence);
   // std::min(a, b) is (b < a) ? b : a, which is _mm512_min_ps(b, a), NaN included.
   const __m512 r_max_sq =
@@ -173,7 +177,8 @@ inline PacketState reach(const ScanSetup& s, const PacketLanes& in, int at, floa
   const __m512 r = _mm512_loadu_ps(in.tfar + at);
   const __m512 r_sq = _mm512_mul_ps(r, r);
   st.keep = _mm512_mask_cmp_ps_mask(st.hit, r_sq, r_max_sq, _CMP_NGT_UQ);
-  st.at_risk = _mm512_mask_cmp_ps_mask(st.keep, r_max_sq, _mm512_mul_ps(_mm512_set1_ps(kDropoutMarginLimit), r_sq), _CMP_LT_OQ);
+  st.at_risk =
+      _mm512_mask_cmp_ps_mask(st.keep, r_max_sq, _mm512_mul_ps(_mm512_set1_ps(kDropoutMarginLimit), r_sq), _CMP_LT_OQ);
   _mm512_store_ps(signal_out, signal);
   _mm512_store_ps(r_max_sq_out, r_max_sq);
   _mm512_store_si512(face_word_out, face_word);
@@ -188,9 +193,9 @@ inline void draw(const ScanSetup& s, const PacketLanes& in, int at, const float*
   const std::uint64_t first_beam = in.first + static_cast<std::uint64_t>(at);
   if (s.dropout && st.at_risk) {
     // Margins of lanes not at risk may be anything; clamped so their (unused) power is finite.
-    const __m512 margin = _mm512_min_ps(
-        _mm512_max_ps(_mm512_div_ps(_mm512_load_ps(r_max_sq), _mm512_mul_ps(r, r)), _mm512_set1_ps(1.0f)),
-        _mm512_set1_ps(64.0f));
+    const __m512 margin =
+        _mm512_min_ps(_mm512_max_ps(_mm512_div_ps(_mm512_load_ps(r_max_sq), _mm512_mul_ps(r, r)), _mm512_set1_ps(1.0f)),
+                      _mm512_set1_ps(64.0f));
     const __m512 u = uniform16(counter_bits16(s.seed, first_beam, kDropout));
     st.keep &= static_cast<__mmask16>(~_mm512_mask_cmp_ps_mask(st.at_risk, u, half_power16(margin), _CMP_LT_OQ));
   }
@@ -218,7 +223,8 @@ inline unsigned char* points(const PacketLanes& in, int at, const PacketState& s
   const auto take = [order](__m512 v) { return _mm512_permutexvar_ps(order, v); };
   const __m512 range = take(_mm512_load_ps(range_in));
   __m512 head[4], truth[4];
-  transpose4(_mm512_mul_ps(range, take(_mm512_loadu_ps(in.dx + at))), _mm512_mul_ps(range, take(_mm512_loadu_ps(in.dy + at))),
+  transpose4(_mm512_mul_ps(range, take(_mm512_loadu_ps(in.dx + at))),
+             _mm512_mul_ps(range, take(_mm512_loadu_ps(in.dy + at))),
              _mm512_mul_ps(range, take(_mm512_loadu_ps(in.dz + at))),
              take(_mm512_mul_ps(_mm512_set1_ps(100.0f), _mm512_load_ps(signal_in))), head);
   const __m512i rings = _mm512_cvtepu16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(in.ring + at)));

@@ -23,9 +23,17 @@ struct Camera {
 Camera camera_for(View view) {
   Camera c;
   switch (view) {
-    case View::kTop: c.direction = -Eigen::Vector3d::UnitZ(); c.right = Eigen::Vector3d::UnitX(); break;
-    case View::kSide: c.direction = Eigen::Vector3d::UnitY(); c.right = Eigen::Vector3d::UnitX(); break;
-    case View::kIso: c.direction = Eigen::Vector3d(0.55, 0.85, -0.75).normalized(); break;
+    case View::kTop:
+      c.direction = -Eigen::Vector3d::UnitZ();
+      c.right = Eigen::Vector3d::UnitX();
+      break;
+    case View::kSide:
+      c.direction = Eigen::Vector3d::UnitY();
+      c.right = Eigen::Vector3d::UnitX();
+      break;
+    case View::kIso:
+      c.direction = Eigen::Vector3d(0.55, 0.85, -0.75).normalized();
+      break;
   }
   if (view == View::kIso) c.right = c.direction.cross(Eigen::Vector3d::UnitZ()).normalized();
   c.up = c.right.cross(c.direction).normalized();
@@ -36,9 +44,12 @@ Camera camera_for(View view) {
 
 std::string to_string(View view) {
   switch (view) {
-    case View::kTop: return "top";
-    case View::kSide: return "side";
-    case View::kIso: return "iso";
+    case View::kTop:
+      return "top";
+    case View::kSide:
+      return "side";
+    case View::kIso:
+      return "iso";
   }
   return "?";
 }
@@ -74,10 +85,9 @@ core::RgbImage render_scene(const scenes::Scene& scene, const RenderSettings& se
   }
   const int W = settings.width_px, H = settings.height_px;
   const double margin = 1.06;
-  const double metres_per_px =
-      margin * std::max((u_hi - u_lo) / W, (v_hi - v_lo) / H) + 1e-12;
-  const Eigen::Vector3d centre = 0.5 * (u_lo + u_hi) * cam.right + 0.5 * (v_lo + v_hi) * cam.up +
-                                 (depth_lo - 1.0) * cam.direction;
+  const double metres_per_px = margin * std::max((u_hi - u_lo) / W, (v_hi - v_lo) / H) + 1e-12;
+  const Eigen::Vector3d centre =
+      0.5 * (u_lo + u_hi) * cam.right + 0.5 * (v_lo + v_hi) * cam.up + (depth_lo - 1.0) * cam.direction;
   const Eigen::Vector3d light = Eigen::Vector3d(-0.35, -0.55, -1.0).normalized();
   const bool cut_roof = settings.view != View::kSide;
 
@@ -85,8 +95,8 @@ core::RgbImage render_scene(const scenes::Scene& scene, const RenderSettings& se
   tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y != rows.end(); ++y) {
       for (int x = 0; x < W; ++x) {
-        const Eigen::Vector3d origin = centre + ((x + 0.5) - 0.5 * W) * metres_per_px * cam.right +
-                                       (0.5 * H - (y + 0.5)) * metres_per_px * cam.up;
+        const Eigen::Vector3d origin =
+            centre + ((x + 0.5) - 0.5 * W) * metres_per_px * cam.right + (0.5 * H - (y + 0.5)) * metres_per_px * cam.up;
         Ray ray;
         ray.origin = origin.cast<float>();
         ray.direction = cam.direction.cast<float>();

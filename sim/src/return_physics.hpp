@@ -66,8 +66,8 @@ __attribute__((always_inline)) inline bool dropout_threshold_applies(float r_max
 // - range noise of sigma(r) = sigma0 + sigma_per_m * r;
 // - the range gate: the measured range must lie in [min_range, cap].
 // `draws` is the echo's counter: its beam's index times kSlots, plus the echo's index.
-__attribute__((always_inline)) inline bool surface_echo_returns(const ScanSetup& s, float signal,
-                                                                std::uint64_t draws, float& range) {
+__attribute__((always_inline)) inline bool surface_echo_returns(const ScanSetup& s, float signal, std::uint64_t draws,
+                                                                float& range) {
   const float r_max_sq = std::min(s.max_range_sq_per_signal * signal, s.cap_sq);
   const float r_sq = range * range;
   if (r_sq > r_max_sq) return false;

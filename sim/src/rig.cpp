@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "granary/sim/lidar_catalogue.hpp"
 #include "granary/core/pose.hpp"
+#include "granary/sim/lidar_catalogue.hpp"
 #include "granary/sim/random.hpp"
 
 namespace granary::sim {
@@ -25,8 +25,10 @@ bool Rig::has(const std::string& name) const {
 Rig default_rig() {
   Rig rig;
   SensorMount top{"top", *lidar_model_by_name("vlp16"), core::make_pose({0.0, 0.0, 1.9}, {0.0, 0.0, 0.0}), {}};
-  SensorMount front{"front", *lidar_model_by_name("livox_mid70"),
-                    core::make_pose({0.7, 0.0, 1.0}, {0.0, core::deg_to_rad(5.0), 0.0}), {}};
+  SensorMount front{"front",
+                    *lidar_model_by_name("livox_mid70"),
+                    core::make_pose({0.7, 0.0, 1.0}, {0.0, core::deg_to_rad(5.0), 0.0}),
+                    {}};
   SensorMount rear{"rear", *lidar_model_by_name("vlp16"), core::make_pose({-0.7, 0.0, 1.2}, {0.0, 0.0, core::kPi}), {}};
   rear.window = {core::deg_to_rad(-110.0), core::deg_to_rad(110.0)};
   rig.sensors = {top, front, rear};

@@ -57,7 +57,8 @@ std::vector<BaselineCheck> load_baseline(const std::string& path) {
     throw core::ConfigError(path, 0, "", std::string("invalid JSON: ") + e.what());
   }
   if (!j.is_object() || !j.contains("checks") || !j["checks"].is_array() || j["checks"].empty()) {
-    throw core::ConfigError(path, 0, "checks", "expected a non-empty list of {sensor, method, metric, value, tolerance}");
+    throw core::ConfigError(path, 0, "checks",
+                            "expected a non-empty list of {sensor, method, metric, value, tolerance}");
   }
   std::vector<BaselineCheck> checks;
   for (std::size_t i = 0; i < j["checks"].size(); ++i) {
@@ -73,7 +74,8 @@ std::vector<BaselineCheck> load_baseline(const std::string& path) {
       b.cell = c.value("cell", -1);
       b.higher_is_better = c.value("higher_is_better", false);
     } catch (const nlohmann::json::exception&) {
-      throw core::ConfigError(path, 0, field, "expected sensor, method, metric (strings), value and tolerance (numbers)");
+      throw core::ConfigError(path, 0, field,
+                              "expected sensor, method, metric (strings), value and tolerance (numbers)");
     }
     if (!(b.tolerance >= 0.0)) throw core::ConfigError(path, 0, field + ".tolerance", "expected a non-negative number");
     checks.push_back(b);
@@ -93,12 +95,15 @@ std::vector<Regression> check_against_baseline(const std::string& target, const 
         if (row.sensor != c.sensor || row.method != c.method || (c.cell >= 0 && row.cell != c.cell)) continue;
         bool known = false;
         const double v = summary_metric(row, c.metric, known);
-        if (!known) throw core::ConfigError(target, 0, c.metric, "expected a summary metric (rotation_median_deg, success_rate, ...)");
+        if (!known)
+          throw core::ConfigError(target, 0, c.metric,
+                                  "expected a summary metric (rotation_median_deg, success_rate, ...)");
         matched = true;
         compare(c, c.sensor + " " + c.method + " cell " + std::to_string(row.cell) + " " + c.metric, v, out);
       }
-      if (!matched) out.push_back({c.sensor + " " + c.method + " " + c.metric, NAN, c.value, c.tolerance,
-                                   c.sensor + " " + c.method + " " + c.metric + ": missing from the sweep"});
+      if (!matched)
+        out.push_back({c.sensor + " " + c.method + " " + c.metric, NAN, c.value, c.tolerance,
+                       c.sensor + " " + c.method + " " + c.metric + ": missing from the sweep"});
     }
     return out;
   }

@@ -45,8 +45,10 @@ class Statement {
     return *this;
   }
   Statement& real(int i, double v) {
-    if (std::isfinite(v)) sqlite3_bind_double(stmt_, i, v);
-    else sqlite3_bind_null(stmt_, i);
+    if (std::isfinite(v))
+      sqlite3_bind_double(stmt_, i, v);
+    else
+      sqlite3_bind_null(stmt_, i);
     return *this;
   }
   bool step() {  // true while rows come
@@ -62,7 +64,7 @@ class Statement {
   std::int64_t column_int(int i) const { return sqlite3_column_int64(stmt_, i); }
   double column_real(int i) const {
     return sqlite3_column_type(stmt_, i) == SQLITE_NULL ? std::numeric_limits<double>::quiet_NaN()
-                                                         : sqlite3_column_double(stmt_, i);
+                                                        : sqlite3_column_double(stmt_, i);
   }
 
  private:
@@ -200,7 +202,8 @@ std::vector<StoredResult> ResultsStore::results() const {
 }
 
 std::size_t ResultsStore::merge_from(const std::string& other_path) {
-  if (!std::filesystem::is_regular_file(other_path)) throw core::ConfigError(other_path, 0, "", "no results store here");
+  if (!std::filesystem::is_regular_file(other_path))
+    throw core::ConfigError(other_path, 0, "", "no results store here");
   const std::size_t before = trial_count();
   std::lock_guard<std::mutex> lock(mutex_);
   {
@@ -210,8 +213,9 @@ std::size_t ResultsStore::merge_from(const std::string& other_path) {
   try {
     exec("BEGIN IMMEDIATE;");
     // Results first, of the trials new here only: a trial kept from this store keeps its own.
-    exec("INSERT OR IGNORE INTO results SELECT * FROM other.results "
-         "WHERE trial NOT IN (SELECT trial FROM main.trials);");
+    exec(
+        "INSERT OR IGNORE INTO results SELECT * FROM other.results "
+        "WHERE trial NOT IN (SELECT trial FROM main.trials);");
     exec("INSERT OR IGNORE INTO trials SELECT * FROM other.trials;");
     exec("INSERT OR IGNORE INTO meta SELECT * FROM other.meta;");
     exec("COMMIT;");

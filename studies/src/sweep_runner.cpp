@@ -12,9 +12,9 @@
 #include "granary/core/config_error.hpp"
 #include "granary/experiment/experiment_runner.hpp"
 #include "granary/experiment/report.hpp"
+#include "granary/registration/pipeline.hpp"
 #include "granary/studies/results_store.hpp"
 #include "granary/studies/sweep.hpp"
-#include "granary/registration/pipeline.hpp"
 
 namespace granary::studies {
 namespace {
@@ -77,14 +77,16 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const std::string& dir, const S
   const fs::path db_path = fs::path(dir) / "results.sqlite";
   const bool existed = fs::exists(db_path);
   if (existed && !options.resume) {
-    throw core::ConfigError(db_path.string(), 0, "", "a results store is already here (pass --resume to complete it, or another --out)");
+    throw core::ConfigError(db_path.string(), 0, "",
+                            "a results store is already here (pass --resume to complete it, or another --out)");
   }
   fs::create_directories(dir);
   ResultsStore store(db_path.string(), true);
   const std::string fingerprint = spec.fingerprint();
   const std::string stored = store.meta("fingerprint");
   if (!stored.empty() && stored != fingerprint) {
-    throw core::ConfigError(db_path.string(), 0, "", "was made by another sweep spec (its trials differ from " + spec.source + "'s)");
+    throw core::ConfigError(db_path.string(), 0, "",
+                            "was made by another sweep spec (its trials differ from " + spec.source + "'s)");
   }
   store.set_meta("fingerprint", fingerprint);
   store.set_meta("name", spec.name);
@@ -109,27 +111,30 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const std::string& dir, const S
 
   tbb::task_arena arena(options.jobs);
   arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, pending.size(), [&](std::size_t i) {
-      const SweepTrial& t = *pending[i];
-      StoredTrial row;
-      row.trial = t.key;
-      row.cell = t.cell;
-      row.seed = t.seed;
-      row.params = params_json(spec.cells[static_cast<std::size_t>(t.cell)]);
-      nlohmann::json report;
-      const auto start = std::chrono::steady_clock::now();
-      try {
-        report = experiment::report_json(experiment::run_experiment(t.config));
-        row.status = "ok";
-      } catch (const std::exception& e) {  // bad geometry for this cell: a result, not the end of the sweep
-        row.status = "error";
-        row.error = e.what();
-        ++failed;
-      }
-      row.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      store.add_trial(row, report);
-      progress.tick();
-    }, tbb::simple_partitioner());
+    tbb::parallel_for(
+        std::size_t{0}, pending.size(),
+        [&](std::size_t i) {
+          const SweepTrial& t = *pending[i];
+          StoredTrial row;
+          row.trial = t.key;
+          row.cell = t.cell;
+          row.seed = t.seed;
+          row.params = params_json(spec.cells[static_cast<std::size_t>(t.cell)]);
+          nlohmann::json report;
+          const auto start = std::chrono::steady_clock::now();
+          try {
+            report = experiment::report_json(experiment::run_experiment(t.config));
+            row.status = "ok";
+          } catch (const std::exception& e) {  // bad geometry for this cell: a result, not the end of the sweep
+            row.status = "error";
+            row.error = e.what();
+            ++failed;
+          }
+          row.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+          store.add_trial(row, report);
+          progress.tick();
+        },
+        tbb::simple_partitioner());
   });
   summary.finished = pending.size();
   summary.failed = failed;

@@ -16,7 +16,6 @@
 namespace granary::studies {
 namespace {
 
-
 std::string emitted(const YAML::Node& n) {
   YAML::Emitter e;
   e << YAML::Flow << n;
@@ -153,7 +152,8 @@ void read_grid(core::MapReader& r, SweepSpec& spec) {
   spec.cells = {SweepCell{}};
   for (const auto& kv : g) {
     const std::string field = kv.first.Scalar();
-    if (!kv.second.IsSequence() || kv.second.size() == 0) r.fail("grid." + field, "expected a non-empty list of values");
+    if (!kv.second.IsSequence() || kv.second.size() == 0)
+      r.fail("grid." + field, "expected a non-empty list of values");
     spec.swept_fields.push_back(field);
     std::vector<SweepCell> next;
     for (const auto& cell : spec.cells) {
@@ -279,7 +279,8 @@ SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& sour
 }
 
 SweepSpec load_sweep_spec(const std::string& path) {
-  return parse_sweep_spec(core::read_text_file(path, "sweep spec"), path, std::filesystem::path(path).parent_path().string());
+  return parse_sweep_spec(core::read_text_file(path, "sweep spec"), path,
+                          std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace granary::studies

@@ -29,7 +29,8 @@ std::string params_text(const std::string& params) {
   const auto j = nlohmann::json::parse(params, nullptr, false);
   if (j.is_discarded() || !j.is_object() || j.empty()) return "(base)";
   std::string out;
-  for (const auto& [k, v] : j.items()) out += (out.empty() ? "" : " ") + k + "=" + (v.is_string() ? v.get<std::string>() : v.dump());
+  for (const auto& [k, v] : j.items())
+    out += (out.empty() ? "" : " ") + k + "=" + (v.is_string() ? v.get<std::string>() : v.dump());
   return out;
 }
 
@@ -47,7 +48,8 @@ double quantile(std::vector<double> v, double p) {
 
 SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& success) {
   const fs::path db = fs::path(dir) / "results.sqlite";
-  if (!fs::is_regular_file(db)) throw core::ConfigError(db.string(), 0, "", "no results store here (run granary sweep --out " + dir + ")");
+  if (!fs::is_regular_file(db))
+    throw core::ConfigError(db.string(), 0, "", "no results store here (run granary sweep --out " + dir + ")");
   ResultsStore store(db.string(), false);
   SweepSummary s;
   s.name = store.meta("name");
@@ -59,7 +61,8 @@ SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& suc
   s.trials_finished = trials.size();
   for (const auto& t : trials) s.trials_failed += t.status != "ok";
   if (trials.empty()) {
-    throw core::ConfigError(db.string(), 0, "", "holds no finished trial yet (0 of " + std::to_string(s.trials_total) + ")");
+    throw core::ConfigError(db.string(), 0, "",
+                            "holds no finished trial yet (0 of " + std::to_string(s.trials_total) + ")");
   }
   std::map<int, std::string> params;
   for (const auto& t : trials) params[t.cell] = t.params;
@@ -74,7 +77,8 @@ SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& suc
     a.trans.push_back(r.translation_error_m);
     a.p2pl.push_back(r.point_to_plane_error_m);
     a.time.push_back(r.time_ms);
-    a.ok += r.converged && r.rotation_error_deg < success.max_rotation_deg && r.translation_error_m < success.max_translation_m;
+    a.ok += r.converged && r.rotation_error_deg < success.max_rotation_deg &&
+            r.translation_error_m < success.max_translation_m;
   }
   for (const auto& [key, a] : acc) {
     CellSummary c;
@@ -104,8 +108,9 @@ std::string summary_table(const SweepSummary& s) {
   if (s.trials_failed) out << ", " << s.trials_failed << " ended with an error";
   out << "\n\n";
   char line[512];
-  std::snprintf(line, sizeof line, "%-4s %-32s %-7s %-12s %5s %9s %9s %9s %9s %9s %7s %9s\n", "cell", "params", "sensor",
-                "method", "n", "rot med", "rot p90", "rot max", "trans med", "trans p90", "success", "time ms");
+  std::snprintf(line, sizeof line, "%-4s %-32s %-7s %-12s %5s %9s %9s %9s %9s %9s %7s %9s\n", "cell", "params",
+                "sensor", "method", "n", "rot med", "rot p90", "rot max", "trans med", "trans p90", "success",
+                "time ms");
   out << line;
   for (const auto& c : s.rows) {
     std::snprintf(line, sizeof line, "%-4d %-32s %-7s %-12s %5zu %9s %9s %9s %9s %9s %6.0f%% %9s\n", c.cell,
@@ -129,12 +134,14 @@ std::string summary_csv(const SweepSummary& s) {
     out << c.cell;
     for (const auto& f : s.swept_fields) {
       out << ",";
-      if (!p.is_discarded() && p.contains(f)) out << (p[f].is_string() ? "\"" + p[f].get<std::string>() + "\"" : p[f].dump());
+      if (!p.is_discarded() && p.contains(f))
+        out << (p[f].is_string() ? "\"" + p[f].get<std::string>() + "\"" : p[f].dump());
     }
     out << "," << c.sensor << "," << c.method << "," << c.trials << "," << num(c.rotation_median_deg, 6) << ","
         << num(c.rotation_p90_deg, 6) << "," << num(c.rotation_max_deg, 6) << "," << num(c.translation_median_m, 6)
         << "," << num(c.translation_p90_m, 6) << "," << num(c.translation_max_m, 6) << ","
-        << num(c.point_to_plane_median_m, 6) << "," << num(c.success_rate, 4) << "," << num(c.time_median_ms, 3) << "\n";
+        << num(c.point_to_plane_median_m, 6) << "," << num(c.success_rate, 4) << "," << num(c.time_median_ms, 3)
+        << "\n";
   }
   return out.str();
 }
@@ -145,11 +152,12 @@ std::string summary_markdown(const SweepSummary& s, const std::vector<std::strin
   if (s.partial()) out << " (partial)";
   out << ". Success: converged, rotation error < 1 deg and translation error < 5 cm.\n\n";
   for (const auto& img : images) out << "![" << img << "](" << img << ")\n\n";
-  out << "| cell | params | sensor | method | n | rot median (deg) | rot p90 | trans median (m) | trans p90 | success | time (ms) |\n";
+  out << "| cell | params | sensor | method | n | rot median (deg) | rot p90 | trans median (m) | trans p90 | success "
+         "| time (ms) |\n";
   out << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : s.rows) {
-    out << "| " << c.cell << " | " << params_text(c.params) << " | " << c.sensor << " | " << c.method << " | " << c.trials
-        << " | " << num(c.rotation_median_deg, 3) << " | " << num(c.rotation_p90_deg, 3) << " | "
+    out << "| " << c.cell << " | " << params_text(c.params) << " | " << c.sensor << " | " << c.method << " | "
+        << c.trials << " | " << num(c.rotation_median_deg, 3) << " | " << num(c.rotation_p90_deg, 3) << " | "
         << num(c.translation_median_m, 4) << " | " << num(c.translation_p90_m, 4) << " | "
         << num(100.0 * c.success_rate, 0) << "% | " << num(c.time_median_ms, 1) << " |\n";
   }
@@ -184,19 +192,23 @@ std::vector<std::string> plot_summary(const SweepSummary& s, const std::string& 
       dat.close();
       const fs::path script = fs::path(dir) / (base + ".gp");
       std::ofstream gp(script);
-      gp << "set terminal pngcairo size 900,420 noenhanced\nset output '" << (fs::path(dir) / (base + ".png")).string() << "'\n"
+      gp << "set terminal pngcairo size 900,420 noenhanced\nset output '" << (fs::path(dir) / (base + ".png")).string()
+         << "'\n"
          << "set multiplot layout 1,2 title '" << s.name << ": " << sensor << "'\nset grid\nset key top left\n"
          << "set xlabel '" << field << "'\nset ylabel 'median rotation error (deg)'\nset logscale y\nplot ";
       for (std::size_t i = 0; i < names.size(); ++i) {
-        gp << (i ? ", " : "") << "'" << data.string() << "' index " << i << " using 1:2 with linespoints title '" << names[i] << "'";
+        gp << (i ? ", " : "") << "'" << data.string() << "' index " << i << " using 1:2 with linespoints title '"
+           << names[i] << "'";
       }
       gp << "\nunset logscale y\nset ylabel 'success rate'\nset yrange [0:1.05]\nplot ";
       for (std::size_t i = 0; i < names.size(); ++i) {
-        gp << (i ? ", " : "") << "'" << data.string() << "' index " << i << " using 1:3 with linespoints title '" << names[i] << "'";
+        gp << (i ? ", " : "") << "'" << data.string() << "' index " << i << " using 1:3 with linespoints title '"
+           << names[i] << "'";
       }
       gp << "\nunset multiplot\n";
       gp.close();
-      if (std::system(("gnuplot '" + script.string() + "' > /dev/null 2>&1").c_str()) == 0) written.push_back(base + ".png");
+      if (std::system(("gnuplot '" + script.string() + "' > /dev/null 2>&1").c_str()) == 0)
+        written.push_back(base + ".png");
       fs::remove(data);
       fs::remove(script);
     }

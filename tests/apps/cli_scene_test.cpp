@@ -49,9 +49,11 @@ TEST_F(CliSceneTest, RenderWritesAPng) {
 
 TEST_F(CliSceneTest, BadInputIsOneLineAndExitTwo) {
   std::ofstream(path("empty.stl")) << "";
-  for (const std::string& args : std::vector<std::string>{"scene info " + path("empty.stl"), "scene info " + path("missing.ply"), "scene render barn -o " + path("x.png"),
-        "scene render silo -o " + path("x.png") + " --view front", "scene generate silo -o " + path("x.stl"),
-        "scene generate silo --unit mm -o " + path("x.ply"), "scene info silo --unit yard"}) {
+  for (const std::string& args : std::vector<std::string>{
+           "scene info " + path("empty.stl"), "scene info " + path("missing.ply"),
+           "scene render barn -o " + path("x.png"), "scene render silo -o " + path("x.png") + " --view front",
+           "scene generate silo -o " + path("x.stl"), "scene generate silo --unit mm -o " + path("x.ply"),
+           "scene info silo --unit yard"}) {
     const Outcome r = granary(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;

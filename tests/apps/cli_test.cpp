@@ -55,9 +55,9 @@ TEST_F(CliTest, RunWritesTheReportTheCloudsAndTheExtrinsics) {
   EXPECT_NE(r.out.find("GICP"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("sparse-dense: front -> top"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("sparse-sparse: rear -> top"), std::string::npos) << r.out;
-  for (const char* f : {"report.json", "report.md", "top_view_before.png", "top_view_after.png",
-                        "extrinsics_gt.yaml", "extrinsics_init.yaml", "extrinsics_est.yaml",
-                        "clouds/top.pcd", "clouds/front.pcd", "clouds/rear.pcd"}) {
+  for (const char* f :
+       {"report.json", "report.md", "top_view_before.png", "top_view_after.png", "extrinsics_gt.yaml",
+        "extrinsics_init.yaml", "extrinsics_est.yaml", "clouds/top.pcd", "clouds/front.pcd", "clouds/rear.pcd"}) {
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   }
   const auto report = nlohmann::json::parse(slurp(dir / "out" / "report.json"));
@@ -69,8 +69,8 @@ TEST_F(CliTest, SimulateWritesCloudsAndBothExtrinsics) {
   const Outcome r = granary("simulate " + std::string(GRANARY_SOURCE_DIR) + "/experiments/default.yaml --out " +
                             (dir / "sim").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"extrinsics_gt.yaml", "extrinsics_init.yaml", "clouds/top.pcd", "clouds/front.pcd",
-                        "clouds/rear.pcd"}) {
+  for (const char* f :
+       {"extrinsics_gt.yaml", "extrinsics_init.yaml", "clouds/top.pcd", "clouds/front.pcd", "clouds/rear.pcd"}) {
     EXPECT_TRUE(fs::exists(dir / "sim" / f)) << f;
   }
   EXPECT_FALSE(fs::exists(dir / "sim" / "report.json"));  // no registration
@@ -100,8 +100,9 @@ TEST_F(CliTest, SimulateWithAnUnknownModelIsOneLineAndExitTwo) {
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("exp.yaml:2: sensors[0].model: expected one of vlp16"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "sim"));
-  write("bad.yaml", "sensors:\n  - {name: a, model: vlp16, physics: {return_rule: loudest}}\n"
-                    "  - {name: b, model: vlp16}\npipeline: {reference: b}\n");
+  write("bad.yaml",
+        "sensors:\n  - {name: a, model: vlp16, physics: {return_rule: loudest}}\n"
+        "  - {name: b, model: vlp16}\npipeline: {reference: b}\n");
   const Outcome bad = granary("simulate " + (dir / "bad.yaml").string() + " --out " + (dir / "sim").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("sensors[0].physics.return_rule"), std::string::npos) << bad.err;
@@ -111,9 +112,10 @@ TEST_F(CliTest, EvaluateScoresTheCloudsOfARunLikeTheRunDid) {
   write("quick.yaml", "pipeline:\n  methods: [gicp]\n");
   const fs::path run = dir / "run";
   ASSERT_EQ(granary("run " + (dir / "quick.yaml").string() + " --out " + run.string()).exit_code, 0);
-  const Outcome r = granary("evaluate --cloud top=" + (run / "clouds/top.pcd").string() + " --cloud front=" +
-                            (run / "clouds/front.pcd").string() + " --cloud rear=" + (run / "clouds/rear.pcd").string() +
-                            " --extrinsics " + (run / "extrinsics_est.yaml").string() + " --truth " +
+  const Outcome r = granary("evaluate --cloud top=" + (run / "clouds/top.pcd").string() +
+                            " --cloud front=" + (run / "clouds/front.pcd").string() +
+                            " --cloud rear=" + (run / "clouds/rear.pcd").string() + " --extrinsics " +
+                            (run / "extrinsics_est.yaml").string() + " --truth " +
                             (run / "extrinsics_gt.yaml").string() + " --out " + (dir / "eval").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"report.json", "report.md", "top_view.png"}) EXPECT_TRUE(fs::exists(dir / "eval" / f)) << f;
@@ -140,11 +142,12 @@ TEST_F(CliTest, EvaluateScoresTheCloudsOfARunLikeTheRunDid) {
 
 TEST_F(CliTest, EvaluateRejectsACloudWithoutAnExtrinsic) {
   write("ext.yaml", "base_frame: base_link\nsensors:\n  top: {xyz_m: [0, 0, 1], quaternion_xyzw: [0, 0, 0, 1]}\n");
-  write("a.pcd", "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\n"
-                 "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\nDATA ascii\n1 2 3\n");
-  const Outcome r = granary("evaluate --cloud top=" + (dir / "a.pcd").string() + " --cloud side=" +
-                            (dir / "a.pcd").string() + " --extrinsics " + (dir / "ext.yaml").string() + " --out " +
-                            (dir / "out").string());
+  write("a.pcd",
+        "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\n"
+        "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  const Outcome r =
+      granary("evaluate --cloud top=" + (dir / "a.pcd").string() + " --cloud side=" + (dir / "a.pcd").string() +
+              " --extrinsics " + (dir / "ext.yaml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("ext.yaml: sensors.side: expected an entry for cloud 'side'"), std::string::npos) << r.err;

@@ -7,9 +7,9 @@
 
 #include "cli_fixture.hpp"
 #include "granary/core/cloud_file.hpp"
+#include "granary/core/pose.hpp"
 #include "granary/experiment/cloud_registration.hpp"
 #include "granary/experiment/extrinsics.hpp"
-#include "granary/core/pose.hpp"
 
 namespace {
 
@@ -21,7 +21,9 @@ Eigen::Isometry3d relative(const Extrinsics& x, const std::string& target, const
   return x.find(target)->T_base_sensor.inverse() * x.find(source)->T_base_sensor;
 }
 
-double rotation_deg(const Eigen::Isometry3d& E) { return granary::core::rad_to_deg(granary::core::rotation_angle(E.linear())); }
+double rotation_deg(const Eigen::Isometry3d& E) {
+  return granary::core::rad_to_deg(granary::core::rotation_angle(E.linear()));
+}
 
 class RegisterCliTest : public CliTest {
  protected:
@@ -32,7 +34,8 @@ class RegisterCliTest : public CliTest {
   }
   std::string clouds() const {
     std::string args;
-    for (const char* s : {"top", "front", "rear"}) args += std::string(" --cloud ") + s + "=" + (dir / "sim" / "clouds" / s).string() + ".pcd";
+    for (const char* s : {"top", "front", "rear"})
+      args += std::string(" --cloud ") + s + "=" + (dir / "sim" / "clouds" / s).string() + ".pcd";
     return args;
   }
 };
@@ -44,7 +47,8 @@ TEST_F(RegisterCliTest, RecoversTheRigFromPcdFilesAndCoarseExtrinsics) {
                             " --config " + (dir / "pipeline.yaml").string() + " --out " + (dir / "reg").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("reference 'top'"), std::string::npos) << r.out;
-  for (const char* f : {"report.json", "report.md", "extrinsics_est.yaml", "extrinsics_est.urdf", "extrinsics_est_static_tf.txt", "merged.ply"}) {
+  for (const char* f : {"report.json", "report.md", "extrinsics_est.yaml", "extrinsics_est.urdf",
+                        "extrinsics_est_static_tf.txt", "merged.ply"}) {
     EXPECT_TRUE(fs::exists(dir / "reg" / f)) << f;
   }
   const Extrinsics gt = read_extrinsics_yaml((dir / "sim" / "extrinsics_gt.yaml").string());
@@ -76,8 +80,9 @@ TEST_F(RegisterCliTest, RecoversTheRigFromPcdFilesAndCoarseExtrinsics) {
 // are distorted; with the twist on the command line every scan is deskewed from its points' time
 // field first, and the rig comes back as from a standing robot.
 TEST_F(RegisterCliTest, ScansOfAMovingRobotAreDeskewedFromTheTwist) {
-  write("moving.yaml", "seed: 4\nrobot: {velocity_mps: [1.0, 0.0, 0.0], yaw_rate_deg_s: 20.0}\n"
-                       "pipeline: {methods: [gicp]}\n");
+  write("moving.yaml",
+        "seed: 4\nrobot: {velocity_mps: [1.0, 0.0, 0.0], yaw_rate_deg_s: 20.0}\n"
+        "pipeline: {methods: [gicp]}\n");
   const Outcome s = granary("run " + path("moving.yaml") + " --out " + (dir / "sim").string());
   ASSERT_EQ(s.exit_code, 0) << s.err;
   write("pipeline.yaml", "methods: [gicp]\n");
@@ -123,8 +128,9 @@ TEST_F(RegisterCliTest, TwoRoughlyAlignedCloudsNeedNoInitialExtrinsics) {
   const auto front = granary::core::load_cloud((dir / "sim" / "clouds" / "front.pcd").string());
   const auto front_in_top = granary::registration::transformed(*front, relative(init, "top", "front"));
   ASSERT_EQ(pcl::io::savePLYFileBinary((dir / "front_in_top.ply").string(), *front_in_top), 0);
-  const Outcome r = granary("register --cloud top=" + (dir / "sim" / "clouds" / "top.pcd").string() +
-                            " --cloud front=" + (dir / "front_in_top.ply").string() + " --out " + (dir / "reg").string());
+  const Outcome r =
+      granary("register --cloud top=" + (dir / "sim" / "clouds" / "top.pcd").string() +
+              " --cloud front=" + (dir / "front_in_top.ply").string() + " --out " + (dir / "reg").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Extrinsics est = read_extrinsics_yaml((dir / "reg" / "extrinsics_est.yaml").string());
   EXPECT_EQ(est.base_frame, "top");  // the first cloud's frame is the base
@@ -140,8 +146,8 @@ TEST_F(RegisterCliTest, BadInputIsOneLineAndExitTwo) {
   simulate(1);
   const std::string init = " --init " + (dir / "sim" / "extrinsics_init.yaml").string();
   const std::string out = " --out " + (dir / "reg").string();
-  Outcome r = granary("register --cloud top=" + (dir / "nope.pcd").string() + " --cloud front=" +
-                      (dir / "sim" / "clouds" / "front.pcd").string() + init + out);
+  Outcome r = granary("register --cloud top=" + (dir / "nope.pcd").string() +
+                      " --cloud front=" + (dir / "sim" / "clouds" / "front.pcd").string() + init + out);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("nope.pcd: cannot open the cloud file"), std::string::npos) << r.err;
@@ -160,15 +166,16 @@ TEST_F(RegisterCliTest, BadInputIsOneLineAndExitTwo) {
   EXPECT_NE(r.err.find("expected NAME=FILE"), std::string::npos) << r.err;
 
   write("garbage.pcd", "this is not a point cloud\n");
-  r = granary("register --cloud a=" + (dir / "garbage.pcd").string() + " --cloud b=" +
-              (dir / "sim" / "clouds" / "top.pcd").string() + out);
+  r = granary("register --cloud a=" + (dir / "garbage.pcd").string() +
+              " --cloud b=" + (dir / "sim" / "clouds" / "top.pcd").string() + out);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("garbage.pcd"), std::string::npos) << r.err;
 
   write("bad.yaml", "reference: nobody\n");
   r = granary("register" + clouds() + init + " --config " + (dir / "bad.yaml").string() + out);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("bad.yaml: reference: expected auto, by-density or one of the clouds (top, front"), std::string::npos)
+  EXPECT_NE(r.err.find("bad.yaml: reference: expected auto, by-density or one of the clouds (top, front"),
+            std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir / "reg"));
 }

@@ -85,8 +85,9 @@ TEST_F(SweepCliTest, AKilledSweepResumesToExactlyTheUninterruptedRows) {
 
   const Outcome resumed = sweep("killed", "--resume --jobs 2");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_NE(resumed.out.find(std::to_string(6 - at_kill) + " trials run, " + std::to_string(at_kill) + " already stored"),
-            std::string::npos)
+  EXPECT_NE(
+      resumed.out.find(std::to_string(6 - at_kill) + " trials run, " + std::to_string(at_kill) + " already stored"),
+      std::string::npos)
       << resumed.out;
   EXPECT_EQ(rows_of(dir / "killed"), whole);
 }

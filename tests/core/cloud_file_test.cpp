@@ -6,8 +6,8 @@
 #include <fstream>
 #include <string>
 
-#include "granary/core/config_error.hpp"
 #include "../temp_path.hpp"
+#include "granary/core/config_error.hpp"
 
 namespace granary::core {
 namespace {

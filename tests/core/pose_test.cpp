@@ -7,7 +7,7 @@ namespace {
 
 TEST(PoseTest, RpyRoundTrips) {
   for (const Eigen::Vector3d& rpy : {Eigen::Vector3d(0.1, -0.2, 0.3), Eigen::Vector3d(-3.0, 1.2, 2.9),
-                                    Eigen::Vector3d(0.0, 0.0, core::kPi - 1e-6)}) {
+                                     Eigen::Vector3d(0.0, 0.0, core::kPi - 1e-6)}) {
     const Eigen::Isometry3d T = core::make_pose({1, 2, 3}, rpy);
     EXPECT_TRUE(core::rpy_of(T.linear()).isApprox(rpy, 1e-9)) << rpy.transpose();
     EXPECT_TRUE(T.translation().isApprox(Eigen::Vector3d(1, 2, 3)));

@@ -41,9 +41,9 @@ TEST_P(DefaultExperimentTest, GicpRecoversEveryExtrinsicAndBeatsIcp) {
   EXPECT_EQ(report["reference"], "top");
   ASSERT_EQ(report["results"].size(), 8u);
   for (const auto& r : report["results"]) {
-    for (const char* field : {"sensor", "target", "pair_kind", "method", "converged", "rotation_error_deg",
-                              "translation_error_m", "point_to_plane_error_m", "time_ms", "source_points",
-                              "target_points"}) {
+    for (const char* field :
+         {"sensor", "target", "pair_kind", "method", "converged", "rotation_error_deg", "translation_error_m",
+          "point_to_plane_error_m", "time_ms", "source_points", "target_points"}) {
       EXPECT_TRUE(r.contains(field)) << field;
     }
   }

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "granary/core/config_error.hpp"
-#include "../temp_path.hpp"
 #include "../config_error_of.hpp"
+#include "../temp_path.hpp"
+#include "granary/core/config_error.hpp"
 
 namespace granary::experiment {
 namespace {
@@ -45,7 +45,8 @@ TEST(ExperimentSceneTest, OldStyleWarehouseFieldsStillWork) {
   EXPECT_TRUE(c.scene.warehouse.boxes.empty());
   EXPECT_EQ(c.scene.warehouse.ducts.size(), 1u);
   // Shrinking the default hall below its equipment is an error naming the equipment.
-  EXPECT_NE(error_of("scene:\n  length_m: 30.0\n").find("test.yaml:2: scene.openings.center_m: expected a position on the wall"),
+  EXPECT_NE(error_of("scene:\n  length_m: 30.0\n")
+                .find("test.yaml:2: scene.openings.center_m: expected a position on the wall"),
             std::string::npos);
 }
 

@@ -2,10 +2,10 @@
 
 #include <fstream>
 
-#include "granary/core/config_error.hpp"
-#include "granary/experiment/experiment.hpp"
-#include "granary/core/pose.hpp"
 #include "../config_error_of.hpp"
+#include "granary/core/config_error.hpp"
+#include "granary/core/pose.hpp"
+#include "granary/experiment/experiment.hpp"
 
 namespace granary::experiment {
 namespace {
@@ -58,14 +58,14 @@ TEST(ExperimentYamlTest, ShippedDefaultMatchesTheBuiltInDefaults) {
 }
 
 TEST(ExperimentYamlTest, EvaluationSettingsAreReadAndChecked) {
-  const ExperimentConfig c =
-      parse_experiment("evaluation:\n  map_radius_m: 0.5\n  bound_min_incidence_cos: 0.1\n  plane_min_points: 80\n",
-                       "test.yaml");
+  const ExperimentConfig c = parse_experiment(
+      "evaluation:\n  map_radius_m: 0.5\n  bound_min_incidence_cos: 0.1\n  plane_min_points: 80\n", "test.yaml");
   EXPECT_DOUBLE_EQ(c.map_quality.radius_m, 0.5);
   EXPECT_DOUBLE_EQ(c.accuracy_bound.min_incidence_cos, 0.1);
   EXPECT_EQ(c.planar_consistency.min_plane_points, 80u);
-  EXPECT_NE(error_of("evaluation:\n  bound_min_incidence_cos: 2\n").find("test.yaml:2: evaluation.bound_min_incidence_cos"),
-            std::string::npos)
+  EXPECT_NE(
+      error_of("evaluation:\n  bound_min_incidence_cos: 2\n").find("test.yaml:2: evaluation.bound_min_incidence_cos"),
+      std::string::npos)
       << error_of("evaluation:\n  bound_min_incidence_cos: 2\n");
   EXPECT_NE(error_of("evaluation:\n  map_radius_m: 0\n").find("evaluation.map_radius_m: expected a positive number"),
             std::string::npos);
@@ -94,8 +94,9 @@ TEST(ExperimentYamlTest, WrongTypeNamesTheField) {
 TEST(ExperimentYamlTest, OutOfRangeNamesTheField) {
   EXPECT_NE(error_of("pipeline:\n  voxel_leaf_m: -0.1\n").find("pipeline.voxel_leaf_m: expected a positive number"),
             std::string::npos);
-  EXPECT_NE(error_of("pipeline:\n  registration:\n    max_iterations: 0\n").find("pipeline.registration.max_iterations"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("pipeline:\n  registration:\n    max_iterations: 0\n").find("pipeline.registration.max_iterations"),
+      std::string::npos);
   EXPECT_NE(error_of("scene:\n  ridge_height_m: 2.0\n").find("scene.ridge_height_m"), std::string::npos);
 }
 
@@ -106,15 +107,20 @@ TEST(ExperimentYamlTest, UnknownFieldIsRejected) {
 }
 
 TEST(ExperimentYamlTest, SensorsAreChecked) {
-  EXPECT_NE(error_of("sensors:\n  - {name: a, model: vlp16}\n  - {name: b, model: hdl99}\n").find("sensors[1].model: expected one of"),
+  EXPECT_NE(error_of("sensors:\n  - {name: a, model: vlp16}\n  - {name: b, model: hdl99}\n")
+                .find("sensors[1].model: expected one of"),
             std::string::npos);
-  EXPECT_NE(error_of("sensors:\n  - {name: a, model: vlp16}\n  - {name: a, model: vlp16}\n").find("unique sensor names"),
-            std::string::npos);
-  EXPECT_NE(error_of("pipeline:\n  reference: side\n").find("pipeline.reference: expected auto, by-density or one of the sensors (top, front, rear), got 'side'"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("sensors:\n  - {name: a, model: vlp16}\n  - {name: a, model: vlp16}\n").find("unique sensor names"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of("pipeline:\n  reference: side\n")
+          .find("pipeline.reference: expected auto, by-density or one of the sensors (top, front, rear), got 'side'"),
+      std::string::npos);
   EXPECT_NE(error_of("pipeline:\n  methods: [gicp, sift]\n").find("pipeline.methods[1]: expected one of"),
             std::string::npos);
-  EXPECT_NE(error_of("pipeline:\n  crop_boxes:\n    side: {min_m: [0, 0, 0], max_m: [1, 1, 1]}\n").find("pipeline.crop_boxes"),
+  EXPECT_NE(error_of("pipeline:\n  crop_boxes:\n    side: {min_m: [0, 0, 0], max_m: [1, 1, 1]}\n")
+                .find("pipeline.crop_boxes"),
             std::string::npos);
 }
 

@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../config_error_of.hpp"
+#include "../temp_path.hpp"
 #include "granary/core/config_error.hpp"
 #include "granary/core/pose.hpp"
-#include "../temp_path.hpp"
-#include "../config_error_of.hpp"
 
 namespace granary::experiment {
 namespace {
@@ -49,7 +49,8 @@ TEST(ExtrinsicsTest, RpyAloneIsEnoughAndAContradictionIsAnError) {
 }
 
 TEST(ExtrinsicsTest, BadFieldsNameTheFileAndField) {
-  EXPECT_NE(error_of("sensors:\n  a: {xyz_m: [0, 0, 0], quaternion_xyzw: [0, 0, 0, 2]}\n").find("x.yaml"), std::string::npos);
+  EXPECT_NE(error_of("sensors:\n  a: {xyz_m: [0, 0, 0], quaternion_xyzw: [0, 0, 0, 2]}\n").find("x.yaml"),
+            std::string::npos);
   EXPECT_NE(error_of("sensors:\n  a: {xyz_m: [0, 0, 0], quaternion_xyzw: [0, 0, 0, 2]}\n")
                 .find("sensors.a.quaternion_xyzw: expected a unit quaternion"),
             std::string::npos);

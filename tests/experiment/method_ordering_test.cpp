@@ -31,12 +31,12 @@ TEST(MethodOrderingTest, PaperOrderingOfPointToPlaneErrorOverTenSeeds) {
   }
   ASSERT_EQ(p2pl.size(), 2u);
   for (const auto& [kind, mean] : p2pl) {
-    std::printf("%-14s p2pl (m) ICP %.4f  P2Pl-ICP %.4f  NDT %.4f  GICP %.4f | rot (deg) ICP %.3f  P2Pl-ICP %.3f  "
-                "NDT %.3f  GICP %.3f\n",
-                kind.c_str(), mean.at(Method::kIcp), mean.at(Method::kPointToPlaneIcp), mean.at(Method::kNdt),
-                mean.at(Method::kGicp), rotation_deg[kind].at(Method::kIcp),
-                rotation_deg[kind].at(Method::kPointToPlaneIcp), rotation_deg[kind].at(Method::kNdt),
-                rotation_deg[kind].at(Method::kGicp));
+    std::printf(
+        "%-14s p2pl (m) ICP %.4f  P2Pl-ICP %.4f  NDT %.4f  GICP %.4f | rot (deg) ICP %.3f  P2Pl-ICP %.3f  "
+        "NDT %.3f  GICP %.3f\n",
+        kind.c_str(), mean.at(Method::kIcp), mean.at(Method::kPointToPlaneIcp), mean.at(Method::kNdt),
+        mean.at(Method::kGicp), rotation_deg[kind].at(Method::kIcp), rotation_deg[kind].at(Method::kPointToPlaneIcp),
+        rotation_deg[kind].at(Method::kNdt), rotation_deg[kind].at(Method::kGicp));
     // As in the paper: GICP below point-to-plane ICP and below NDT, and those two clearly below
     // ICP, in both pairs (the symmetric error, docs/metrics.md).
     EXPECT_LT(mean.at(Method::kGicp), mean.at(Method::kPointToPlaneIcp)) << kind;

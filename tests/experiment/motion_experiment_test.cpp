@@ -2,18 +2,18 @@
 // calibration, and deskewing each scan with the known motion restores it.
 #include <gtest/gtest.h>
 
+#include "granary/core/units.hpp"
 #include "granary/experiment/experiment.hpp"
 #include "granary/experiment/experiment_runner.hpp"
-#include "granary/core/units.hpp"
 
 namespace granary::experiment {
 namespace {
 
 ExperimentOutcome run_moving(bool deskew) {
-  ExperimentConfig c = parse_experiment(
-      std::string("robot:\n  velocity_mps: [1.0, 0.0, 0.0]\n  yaw_rate_deg_s: 20.0\n  deskew: ") +
-          (deskew ? "true" : "false") + "\npipeline: {methods: [gicp]}\n",
-      "moving.yaml");
+  ExperimentConfig c =
+      parse_experiment(std::string("robot:\n  velocity_mps: [1.0, 0.0, 0.0]\n  yaw_rate_deg_s: 20.0\n  deskew: ") +
+                           (deskew ? "true" : "false") + "\npipeline: {methods: [gicp]}\n",
+                       "moving.yaml");
   return run_experiment(c);
 }
 

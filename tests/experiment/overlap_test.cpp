@@ -5,11 +5,11 @@
 
 #include <pcl/kdtree/kdtree_flann.h>
 
+#include "granary/core/units.hpp"
 #include "granary/experiment/experiment.hpp"
 #include "granary/experiment/experiment_runner.hpp"
 #include "granary/scenes/scene_spec.hpp"
 #include "granary/sim/embree_scene.hpp"
-#include "granary/core/units.hpp"
 
 namespace granary::experiment {
 namespace {

@@ -5,11 +5,11 @@
 
 #include <cmath>
 
+#include "granary/core/pose.hpp"
 #include "granary/experiment/experiment.hpp"
 #include "granary/experiment/experiment_runner.hpp"
 #include "granary/experiment/report.hpp"
 #include "granary/scenes/scene_yaml.hpp"
-#include "granary/core/pose.hpp"
 
 namespace granary::experiment {
 namespace {
@@ -26,8 +26,10 @@ class PresetExperimentTest : public ::testing::TestWithParam<PresetCase> {};
 TEST_P(PresetExperimentTest, SimulatesRegistersAndReportsFiniteResults) {
   const PresetCase& pc = GetParam();
   ExperimentConfig config = parse_experiment(
-      "scene: {preset: " + pc.preset + "}\nseed: 3\npipeline: {methods: [gicp], primary_method: gicp}\n", "preset.yaml");
-  EXPECT_TRUE(config.T_world_base.translation().isApprox(pc.robot_xyz_m)) << config.T_world_base.translation().transpose();
+      "scene: {preset: " + pc.preset + "}\nseed: 3\npipeline: {methods: [gicp], primary_method: gicp}\n",
+      "preset.yaml");
+  EXPECT_TRUE(config.T_world_base.translation().isApprox(pc.robot_xyz_m))
+      << config.T_world_base.translation().transpose();
   EXPECT_TRUE(config.T_world_base.linear().isIdentity());
   const ExperimentOutcome o = run_experiment(config);
 

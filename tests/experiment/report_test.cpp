@@ -13,8 +13,8 @@
 #include <sstream>
 
 #include "granary/core/config_error.hpp"
-#include "granary/experiment/experiment.hpp"
 #include "granary/core/pose.hpp"
+#include "granary/experiment/experiment.hpp"
 
 namespace granary::experiment {
 namespace {

@@ -13,7 +13,6 @@ namespace {
 using registration::Cloud;
 using registration::Point;
 
-
 Cloud gaussian_blob(double sigma, int n, std::uint64_t seed) {
   Cloud c;
   for (int i = 0; i < n; ++i) {

@@ -14,7 +14,6 @@ namespace {
 using registration::Cloud;
 using registration::Point;
 
-
 // A noisy square patch of a plane: centre c, in-plane axes u and v, normal n, half-size h.
 void add_patch(Cloud& cloud, const Eigen::Vector3d& c, const Eigen::Vector3d& u, const Eigen::Vector3d& v, double h,
                double step, double noise, std::uint64_t seed) {

@@ -68,7 +68,6 @@ TEST(PointToPlaneTest, NeighboursOnALineGiveNoPlane) {
   EXPECT_TRUE(std::isnan(e.rmse_m));
 }
 
-
 TEST(PointToPlaneTest, MedianAndRmseOfKnownDistances) {
   // Four source points at 0.01, 0.02, 0.03 and 0.10 m above a flat target.
   const Cloud target = grid(0.0f, 0.05f, 60);
@@ -104,7 +103,8 @@ struct TiltedPair {
 
 TEST(SymmetricPointToPlaneTest, EachDirectionIsThePlainErrorAndTheirAverageIsReported) {
   const TiltedPair p;
-  const auto e = symmetric_point_to_plane_error(p.source_points, p.source_surface, p.target_points, p.target_surface, {});
+  const auto e =
+      symmetric_point_to_plane_error(p.source_points, p.source_surface, p.target_points, p.target_surface, {});
   const PointToPlaneError forward = point_to_plane_error(p.source_points, p.target_surface, {});
   const PointToPlaneError reverse = point_to_plane_error(p.target_points, p.source_surface, {});
   EXPECT_EQ(e.source_to_target.mean_m, forward.mean_m);
@@ -114,14 +114,17 @@ TEST(SymmetricPointToPlaneTest, EachDirectionIsThePlainErrorAndTheirAverageIsRep
   EXPECT_NEAR(forward.mean_m, 0.07 + 0.02 * 1.5, 2e-3);
   EXPECT_NEAR(reverse.mean_m, forward.mean_m / std::sqrt(1.0 + 0.02 * 0.02), 2e-3);
   EXPECT_NEAR(e.symmetric.mean_m, 0.5 * (forward.mean_m + reverse.mean_m), 1e-12);
-  EXPECT_NEAR(e.symmetric.rmse_m, std::sqrt(0.5 * (forward.rmse_m * forward.rmse_m + reverse.rmse_m * reverse.rmse_m)), 1e-12);
+  EXPECT_NEAR(e.symmetric.rmse_m, std::sqrt(0.5 * (forward.rmse_m * forward.rmse_m + reverse.rmse_m * reverse.rmse_m)),
+              1e-12);
   EXPECT_EQ(e.symmetric.scored_points, forward.scored_points + reverse.scored_points);
 }
 
 TEST(SymmetricPointToPlaneTest, SwappingSourceAndTargetGivesTheSameError) {
   const TiltedPair p;
-  const auto a = symmetric_point_to_plane_error(p.source_points, p.source_surface, p.target_points, p.target_surface, {});
-  const auto b = symmetric_point_to_plane_error(p.target_points, p.target_surface, p.source_points, p.source_surface, {});
+  const auto a =
+      symmetric_point_to_plane_error(p.source_points, p.source_surface, p.target_points, p.target_surface, {});
+  const auto b =
+      symmetric_point_to_plane_error(p.target_points, p.target_surface, p.source_points, p.source_surface, {});
   EXPECT_DOUBLE_EQ(a.symmetric.mean_m, b.symmetric.mean_m);
   EXPECT_DOUBLE_EQ(a.symmetric.median_m, b.symmetric.median_m);
   EXPECT_EQ(a.source_to_target.mean_m, b.target_to_source.mean_m);

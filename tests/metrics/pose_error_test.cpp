@@ -33,7 +33,6 @@ TEST(PoseErrorTest, IdentityHasNoError) {
   EXPECT_NEAR(e.translation_m, 0.0, 1e-12);
 }
 
-
 TEST(PoseErrorTest, PerAxisErrorsAreTheRollPitchYawAndXyzOfE) {
   const Eigen::Isometry3d T_gt = core::make_pose({0.7, 0.0, 1.0}, {0.0, core::deg_to_rad(5.0), 0.0});
   const Eigen::Vector3d rpy_deg(0.4, -0.25, 1.5);

@@ -52,9 +52,11 @@ TEST_P(MethodTest, WorksFarFromTheOrigin) {
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
   far.translation() = Eigen::Vector3d(3000.0, -2000.0, 50.0);
   // A small motion about the room's own centre, seen in coordinates 3.6 km away.
-  const Eigen::Isometry3d T_target_source = far * core::make_pose({0.1, 0.05, -0.03}, {0.01, -0.015, 0.02}) * far.inverse();
+  const Eigen::Isometry3d T_target_source =
+      far * core::make_pose({0.1, 0.05, -0.03}, {0.01, -0.015, 0.02}) * far.inverse();
   const Cloud::Ptr target = transformed(*testing::synthetic_room(3, 15000), far);
-  const Cloud::Ptr source = transformed(*transformed(*testing::synthetic_room(4, 15000), far), T_target_source.inverse());
+  const Cloud::Ptr source =
+      transformed(*transformed(*testing::synthetic_room(4, 15000), far), T_target_source.inverse());
   const RegistrationResult r = register_pair(c.method, *source, *target, Eigen::Isometry3d::Identity(), {});
   EXPECT_TRUE(r.converged) << r.status;
   // Scored about the room's centre, where a rotation error has no 3.6 km lever arm.

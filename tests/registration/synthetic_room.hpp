@@ -20,13 +20,28 @@ inline Cloud::Ptr synthetic_room(unsigned seed, std::size_t points, double sigma
     const double a = u(rng), b = u(rng);
     Eigen::Vector3d p;
     switch (surface) {
-      case 0: case 1: p = {-hx + 2 * hx * a, -hy + 2 * hy * b, 0.0}; break;  // floor, twice as dense
-      case 2: p = {hx, -hy + 2 * hy * a, h * b}; break;
-      case 3: p = {-hx, -hy + 2 * hy * a, h * b}; break;
-      case 4: p = {-hx + 2 * hx * a, hy, h * b}; break;
-      case 5: p = {-hx + 2 * hx * a, -hy, h * b}; break;
-      case 6: p = {1.0 + a, -1.0, 1.5 * b}; break;  // a box face
-      default: p = {-2.0, 1.0 + 0.8 * a, 2.0 * b}; break;  // a pillar face
+      case 0:
+      case 1:
+        p = {-hx + 2 * hx * a, -hy + 2 * hy * b, 0.0};
+        break;  // floor, twice as dense
+      case 2:
+        p = {hx, -hy + 2 * hy * a, h * b};
+        break;
+      case 3:
+        p = {-hx, -hy + 2 * hy * a, h * b};
+        break;
+      case 4:
+        p = {-hx + 2 * hx * a, hy, h * b};
+        break;
+      case 5:
+        p = {-hx + 2 * hx * a, -hy, h * b};
+        break;
+      case 6:
+        p = {1.0 + a, -1.0, 1.5 * b};
+        break;  // a box face
+      default:
+        p = {-2.0, 1.0 + 0.8 * a, 2.0 * b};
+        break;  // a pillar face
     }
     p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
     cloud->push_back(Point(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "granary/registration/pipeline.hpp"
 #include "granary/core/units.hpp"
+#include "granary/registration/pipeline.hpp"
 
 namespace granary::registration {
 namespace {
@@ -70,8 +70,8 @@ TEST(FootprintTest, SeesInsideItsFieldOfViewAndRangeOnly) {
   EXPECT_TRUE(fp.sees({5, 5 * std::tan(31 * core::kPi / 180), 0}));   // within the margin
   EXPECT_FALSE(fp.sees({5, 5 * std::tan(35 * core::kPi / 180), 0}));  // outside it
   EXPECT_FALSE(fp.sees({5, 0, 5 * std::tan(15 * core::kPi / 180)}));
-  EXPECT_FALSE(fp.sees({-5, 0, 0}));                              // behind
-  EXPECT_FALSE(fp.sees({11, 0, 0}));                              // beyond its farthest return + 0.5 m
+  EXPECT_FALSE(fp.sees({-5, 0, 0}));  // behind
+  EXPECT_FALSE(fp.sees({11, 0, 0}));  // beyond its farthest return + 0.5 m
   // 61 bins of 1 deg x (sin 10 - sin -10): the wedge's solid angle.
   EXPECT_NEAR(fp.solid_angle_sr(), 61 * (core::kPi / 180) * 2 * std::sin(10 * core::kPi / 180), 1e-3);
   EXPECT_NEAR(fp.density_per_sr(), scan.size() / fp.solid_angle_sr(), 1e-6);

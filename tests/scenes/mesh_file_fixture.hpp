@@ -8,9 +8,9 @@
 #include <fstream>
 #include <string>
 
+#include "../temp_path.hpp"
 #include "granary/scenes/mesh_file.hpp"
 #include "granary/scenes/warehouse.hpp"
-#include "../temp_path.hpp"
 
 namespace granary::scenes::testing {
 

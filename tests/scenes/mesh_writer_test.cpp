@@ -47,7 +47,8 @@ void expect_same_faces_and_labels(const Scene& a, const Scene& b) {
     EXPECT_EQ(u.plane_id == kNoPlane, t.plane_id == kNoPlane);
     if (t.plane_id != kNoPlane) {
       EXPECT_TRUE(b.planes()[u.plane_id].normal.isApprox(a.planes()[t.plane_id].normal, 1e-6))
-          << b.planes()[u.plane_id].normal.transpose() << " vs " << a.planes()[t.plane_id].normal.transpose() << " " << t.plane_id << " " << u.plane_id << " " << to_string(t.semantic);
+          << b.planes()[u.plane_id].normal.transpose() << " vs " << a.planes()[t.plane_id].normal.transpose() << " "
+          << t.plane_id << " " << u.plane_id << " " << to_string(t.semantic);
     }
   }
 }

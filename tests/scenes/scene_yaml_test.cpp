@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include "../scenes/scene_checks.hpp"
-#include "granary/core/config_error.hpp"
 #include "../temp_path.hpp"
+#include "granary/core/config_error.hpp"
 
 namespace granary::scenes {
 namespace {
@@ -38,12 +38,11 @@ TEST_P(EveryPresetTest, BuildsWithConsistentTruthAndTheSameHashTwice) {
   EXPECT_EQ(a.content_hash(), scenes::build_scene(preset_scene(GetParam())).content_hash());
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalogue, EveryPresetTest, ::testing::ValuesIn(scenes::preset_names()),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           std::replace(n.begin(), n.end(), '-', '_');
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Catalogue, EveryPresetTest, ::testing::ValuesIn(scenes::preset_names()), [](const auto& info) {
+  std::string n = info.param;
+  std::replace(n.begin(), n.end(), '-', '_');
+  return n;
+});
 
 TEST(SceneYamlTest, ASceneFileHoldsTheFieldsOfAnExperimentsSceneBlock) {
   const scenes::SceneSpec spec = parse_scene_yaml("preset: warehouse-piles\nlength_m: 64.0\n", "hall.yaml");
@@ -71,7 +70,8 @@ TEST(SceneYamlTest, ArgumentsArePresetsSceneFilesOrMeshes) {
     scene_spec_from_argument("barn");
     FAIL();
   } catch (const core::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("barn: expected a preset name (one of corridor"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("barn: expected a preset name (one of corridor"), std::string::npos)
+        << e.what();
   }
 }
 

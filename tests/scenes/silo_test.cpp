@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "scene_checks.hpp"
 #include "granary/core/units.hpp"
+#include "scene_checks.hpp"
 
 namespace granary::scenes {
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <set>
 
-#include "scene_checks.hpp"
 #include "granary/core/units.hpp"
+#include "scene_checks.hpp"
 
 namespace granary::scenes {
 namespace {

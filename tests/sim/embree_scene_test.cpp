@@ -46,8 +46,8 @@ TEST_F(RayCasterTest, UpwardRayHitsThePitchedRoof) {
   ray.direction = {0.0f, 0.0f, 1.0f};
   const RayHit hit = caster.cast(ray);
   ASSERT_TRUE(hit.hit);
-  const double roof_z = params.eave_height_m +
-                        (params.ridge_height_m - params.eave_height_m) * (1.0 - 6.0 / (params.width_m / 2));
+  const double roof_z =
+      params.eave_height_m + (params.ridge_height_m - params.eave_height_m) * (1.0 - 6.0 / (params.width_m / 2));
   EXPECT_NEAR(hit.range_m, roof_z - 1.0, 1e-4);
   EXPECT_EQ(scene.truth(hit.face).semantic, scenes::SemanticClass::kRoof);
 }

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "granary/core/pose.hpp"
 #include "../temp_path.hpp"
+#include "granary/core/pose.hpp"
 
 namespace granary::sim {
 namespace {
@@ -29,14 +29,14 @@ TEST(LidarCatalogueTest, EveryListedSensorIsThere) {
 
 TEST(LidarCatalogueTest, BeamsPerFrameFollowTheDatasheets) {
   auto beams = [](const char* name) { return BeamGenerator(*lidar_model_by_name(name)).size(); };
-  EXPECT_EQ(beams("vlp16"), 16u * 1800u);    // 0.2 deg at 10 Hz
+  EXPECT_EQ(beams("vlp16"), 16u * 1800u);  // 0.2 deg at 10 Hz
   EXPECT_EQ(beams("rs16"), 16u * 1800u);
   EXPECT_EQ(beams("os1_64"), 64u * 1024u);
   EXPECT_EQ(beams("os1_128"), 128u * 2048u);  // 262,144
-  EXPECT_EQ(beams("xt32"), 32u * 2000u);     // 0.18 deg
-  EXPECT_EQ(beams("livox_mid70"), 50000u);   // 100k pts/s x 0.5 s
-  EXPECT_EQ(beams("livox_avia"), 24000u);    // 240k pts/s x 0.1 s
-  EXPECT_EQ(beams("livox_mid360"), 20000u);  // 200k pts/s x 0.1 s
+  EXPECT_EQ(beams("xt32"), 32u * 2000u);      // 0.18 deg
+  EXPECT_EQ(beams("livox_mid70"), 50000u);    // 100k pts/s x 0.5 s
+  EXPECT_EQ(beams("livox_avia"), 24000u);     // 240k pts/s x 0.1 s
+  EXPECT_EQ(beams("livox_mid360"), 20000u);   // 200k pts/s x 0.1 s
 }
 
 TEST(LidarCatalogueTest, OusterVerticalFieldsOfView) {
@@ -69,7 +69,8 @@ TEST(LidarCatalogueTest, OverridesChangeColumnsIntegrationAndPhysics) {
 TEST(LidarCatalogueTest, BadOverridesNameFileLineAndField) {
   LidarModel m = *lidar_model_by_name("vlp16");
   try {
-    apply_lidar_overrides(m, YAML::Load("range_noise_sigma_m: 0.01\nreturn_rule: loudest\n"), "exp.yaml", "sensors[0].physics");
+    apply_lidar_overrides(m, YAML::Load("range_noise_sigma_m: 0.01\nreturn_rule: loudest\n"), "exp.yaml",
+                          "sensors[0].physics");
     FAIL();
   } catch (const core::ConfigError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("exp.yaml:2: sensors[0].physics.return_rule: expected one of first", 0), 0u)
@@ -100,8 +101,7 @@ TEST_F(LidarModelFileTest, GenericSpinningSensorFromAnElevationTable) {
 TEST_F(LidarModelFileTest, PatternCsvInLivoxLayout) {
   // time_s, azimuth_deg, zenith_deg (from +z), optional ring; a header line is skipped.
   write("pattern.csv", "Time/s,Azimuth/deg,Zenith/deg\n0.0,0,90\n0.001,90,90\n0.002,0,45,3\n");
-  const LidarModel m =
-      resolve_lidar_model("pattern.csv", dir.string(), "exp.yaml", 4, "sensors[0].model");
+  const LidarModel m = resolve_lidar_model("pattern.csv", dir.string(), "exp.yaml", 4, "sensors[0].model");
   const auto beams = scan_beams(m);
   ASSERT_EQ(beams.size(), 3u);
   EXPECT_TRUE(beams[0].direction.isApprox(Eigen::Vector3d::UnitX(), 1e-6));

@@ -2,12 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <set>
 
-#include "granary/sim/lidar_catalogue.hpp"
 #include "granary/core/pose.hpp"
+#include "granary/sim/lidar_catalogue.hpp"
 
 namespace granary::sim {
 namespace {
@@ -48,7 +48,7 @@ TEST(LidarModelTest, RisleyPatternStaysInsideTheCircularFov) {
     widest = std::max(widest, std::acos(b.direction.x()));
   }
   EXPECT_LE(core::rad_to_deg(widest), 70.4 / 2 + 1e-5);  // float beams
-  EXPECT_GT(core::rad_to_deg(widest), 70.4 / 2 - 0.5);  // and it does reach the edge
+  EXPECT_GT(core::rad_to_deg(widest), 70.4 / 2 - 0.5);   // and it does reach the edge
 }
 
 // Angular position of a forward beam in the angle plane around the boresight (radians).
@@ -90,7 +90,7 @@ TEST(LidarModelTest, RisleyCoverageOfTheMid70GrowsWithIntegrationTime) {
   }
   for (std::size_t i = 1; i < cover.size(); ++i) EXPECT_GT(cover[i], cover[i - 1]) << i;
   EXPECT_LT(cover.front(), 0.8);  // a 0.1 s frame leaves holes in the rosette
-  EXPECT_GT(cover.back(), 0.9);  // one second nearly fills the field of view, as Livox publish
+  EXPECT_GT(cover.back(), 0.9);   // one second nearly fills the field of view, as Livox publish
 }
 
 TEST(LidarModelTest, AviaStaysInsideItsSeventyBySeventySevenDegreeField) {

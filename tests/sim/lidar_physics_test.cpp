@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "granary/core/pose.hpp"
 #include "granary/sim/lidar_catalogue.hpp"
 #include "granary/sim/lidar_simulator.hpp"
-#include "granary/core/pose.hpp"
 #include "test_scenes.hpp"
 
 namespace granary::sim {
@@ -180,7 +180,7 @@ TEST(LidarPhysicsTest, DustReturnsFollowTheRatePerMetre) {
   }
   EXPECT_NEAR(static_cast<double>(dust), expected, 4.0 * std::sqrt(expected));
   EXPECT_EQ(dusty.size() - dust, 28800u);  // every wall echo kept as the last return
-  request.model.physics.max_returns = 1;    // single return: dust hides the wall
+  request.model.physics.max_returns = 1;   // single return: dust hides the wall
   EXPECT_EQ(simulate_scan(caster, room, request).size(), 28800u);
 }
 

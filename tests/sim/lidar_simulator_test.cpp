@@ -1,5 +1,5 @@
-#include "granary/core/cloud_file.hpp"
 #include "granary/sim/lidar_simulator.hpp"
+#include "granary/core/cloud_file.hpp"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -12,10 +12,10 @@
 #include <filesystem>
 #include <set>
 
+#include "../temp_path.hpp"
+#include "granary/core/pose.hpp"
 #include "granary/scenes/warehouse.hpp"
 #include "granary/sim/lidar_catalogue.hpp"
-#include "granary/core/pose.hpp"
-#include "../temp_path.hpp"
 
 namespace granary::sim {
 namespace {
@@ -162,7 +162,8 @@ TEST_F(LidarSimulatorTest, TheAvx512AndPortablePathsGiveTheSameCloud) {
   };
   const Variant variants[] = {
       {"catalogue physics", [](LidarPhysics&) {}},
-      {"noise growing with range, 0.3 m", [](LidarPhysics& p) { p.range_noise_sigma_m = 0.3, p.range_noise_per_m = 0.01; }},
+      {"noise growing with range, 0.3 m",
+       [](LidarPhysics& p) { p.range_noise_sigma_m = 0.3, p.range_noise_per_m = 0.01; }},
       {"20 m reach: most returns at risk of dropout", [](LidarPhysics& p) { p.max_range_m = 20.0; }},
       {"4 m blind zone, no noise", [](LidarPhysics& p) { p.min_range_m = 4.0, p.range_noise_sigma_m = 0.0; }},
       {"no dropout", [](LidarPhysics& p) { p.dropout = false; }},
@@ -181,8 +182,8 @@ TEST_F(LidarSimulatorTest, TheAvx512AndPortablePathsGiveTheSameCloud) {
       for (std::size_t i = 0; i < vector.size(); ++i) {
         // The whole 32-byte point, padding included: both paths write it as zero.
         ASSERT_EQ(std::memcmp(&vector[i], &scalar[i], sizeof(core::LidarPoint)), 0)
-            << model << ", " << v.name << ": point " << i << " at " << vector[i].getVector3fMap().transpose()
-            << " vs " << scalar[i].getVector3fMap().transpose();
+            << model << ", " << v.name << ": point " << i << " at " << vector[i].getVector3fMap().transpose() << " vs "
+            << scalar[i].getVector3fMap().transpose();
       }
       points += vector.size();
     }

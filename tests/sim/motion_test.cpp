@@ -6,9 +6,9 @@
 
 #include <cmath>
 
+#include "granary/core/pose.hpp"
 #include "granary/sim/lidar_catalogue.hpp"
 #include "granary/sim/lidar_simulator.hpp"
-#include "granary/core/pose.hpp"
 #include "test_scenes.hpp"
 
 namespace granary::sim {
@@ -71,10 +71,11 @@ TEST_F(MotionDistortionTest, DeskewUndoesTurningAndDrivingOnEveryPlane) {
   double fixed_worst = 0.0;
   for (std::size_t i = 0; i < scan.size(); ++i) {
     const auto& plane = room.planes()[scan[i].plane_id];
-    raw_worst = std::max(raw_worst, std::abs(plane.signed_distance(request.T_world_sensor *
-                                                                  scan[i].getVector3fMap().cast<double>())));
-    fixed_worst = std::max(fixed_worst, std::abs(plane.signed_distance(request.T_world_sensor *
-                                                                      fixed[i].getVector3fMap().cast<double>())));
+    raw_worst = std::max(
+        raw_worst, std::abs(plane.signed_distance(request.T_world_sensor * scan[i].getVector3fMap().cast<double>())));
+    fixed_worst =
+        std::max(fixed_worst,
+                 std::abs(plane.signed_distance(request.T_world_sensor * fixed[i].getVector3fMap().cast<double>())));
   }
   EXPECT_GT(raw_worst, 0.1);
   EXPECT_LT(fixed_worst, 3e-3);

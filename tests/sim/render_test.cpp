@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../temp_path.hpp"
 #include "granary/scenes/mesh_file.hpp"
+#include "granary/scenes/scene_yaml.hpp"
 #include "granary/scenes/silo.hpp"
 #include "granary/scenes/warehouse.hpp"
-#include "granary/scenes/scene_yaml.hpp"
 #include "granary/sim/embree_scene.hpp"
-#include "../temp_path.hpp"
 
 namespace granary::sim {
 namespace {

@@ -8,9 +8,8 @@
 namespace granary::sim::testing {
 
 // A rectangle of half sizes (hu, hv) centred at c, spanned by unit u and v, its plane registered.
-inline int add_quad(scenes::Scene& scene, const Eigen::Vector3d& c, const Eigen::Vector3d& u,
-                    const Eigen::Vector3d& v, double hu, double hv,
-                    scenes::SemanticClass semantic = scenes::SemanticClass::kWall) {
+inline int add_quad(scenes::Scene& scene, const Eigen::Vector3d& c, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
+                    double hu, double hv, scenes::SemanticClass semantic = scenes::SemanticClass::kWall) {
   const Eigen::Vector3d n = u.cross(v).normalized();
   const int plane = scene.add_plane({n, -n.dot(c)});
   scene.add_polygon({c - hu * u - hv * v, c + hu * u - hv * v, c + hu * u + hv * v, c - hu * u + hv * v},

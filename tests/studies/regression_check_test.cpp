@@ -96,8 +96,7 @@ TEST(RegressionCheckTest, AReportIsCheckedRowByRow) {
 
 TEST(RegressionCheckTest, LoadsABaseline) {
   ScratchDir scratch;
-  std::ofstream(scratch.file("baseline.json"))
-      << R"({"checks": [
+  std::ofstream(scratch.file("baseline.json")) << R"({"checks": [
              {"sensor": "rear", "method": "gicp", "metric": "rotation_error_deg", "value": 0.095, "tolerance": 0.25},
              {"sensor": "front", "method": "ndt", "metric": "success_rate", "value": 0.8, "tolerance": 0.1,
               "cell": 2, "higher_is_better": true}]})";

@@ -17,12 +17,12 @@ namespace granary::core {
 // less without it). An aggregate, so that a value-initialised point is all zero bytes, padding
 // included, and scans compare byte for byte (the PCD file packs the fields, without padding).
 struct EIGEN_ALIGN16 LidarPoint {
-  float x, y, z;           // metres (sensor frame)
-  float intensity;         // Lambertian return strength, 0 .. 100
-  std::uint16_t ring;      // laser index sorted by elevation
-  float time;              // seconds since the start of the scan
-  std::uint16_t label;     // scenes::SemanticClass of the face hit
-  std::int32_t plane_id;   // the face's analytic plane id, -1 if none
+  float x, y, z;          // metres (sensor frame)
+  float intensity;        // Lambertian return strength, 0 .. 100
+  std::uint16_t ring;     // laser index sorted by elevation
+  float time;             // seconds since the start of the scan
+  std::uint16_t label;    // scenes::SemanticClass of the face hit
+  std::int32_t plane_id;  // the face's analytic plane id, -1 if none
 
   Eigen::Map<Eigen::Vector3f> getVector3fMap() { return Eigen::Map<Eigen::Vector3f>(&x); }
   Eigen::Map<const Eigen::Vector3f> getVector3fMap() const { return Eigen::Map<const Eigen::Vector3f>(&x); }
@@ -34,6 +34,6 @@ using Scan = pcl::PointCloud<LidarPoint>;
 }  // namespace granary::core
 
 POINT_CLOUD_REGISTER_POINT_STRUCT(granary::core::LidarPoint,
-                                  (float, x, x)(float, y, y)(float, z, z)(float, intensity, intensity)(
-                                      std::uint16_t, ring, ring)(float, time, time)(
-                                      std::uint16_t, label, label)(std::int32_t, plane_id, plane_id))
+                                  (float, x, x)(float, y, y)(float, z, z)(float, intensity, intensity)(std::uint16_t,
+                                                                                                       ring, ring)(
+                                      float, time, time)(std::uint16_t, label, label)(std::int32_t, plane_id, plane_id))

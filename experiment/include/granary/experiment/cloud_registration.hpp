@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "granary/metrics/cloud_evaluation.hpp"
-#include "granary/experiment/extrinsics.hpp"
-#include "granary/experiment/pipeline_config.hpp"
-#include "granary/metrics/point_to_plane.hpp"
-#include "granary/registration/pipeline.hpp"
 #include "granary/core/lidar_point.hpp"
 #include "granary/core/motion.hpp"
+#include "granary/experiment/extrinsics.hpp"
+#include "granary/experiment/pipeline_config.hpp"
+#include "granary/metrics/cloud_evaluation.hpp"
+#include "granary/metrics/point_to_plane.hpp"
+#include "granary/registration/pipeline.hpp"
 
 namespace granary::experiment {
 
@@ -30,7 +30,7 @@ struct CloudRegistrationOutcome {
   PipelineConfig config;
   registration::StarResult star;
   std::vector<metrics::SymmetricPointToPlaneError> point_to_plane;  // one per star.registrations entry
-  Extrinsics estimated;                            // by the primary method
+  Extrinsics estimated;                                             // by the primary method
   // The truth-free metrics of the estimate: RANSAC planar consistency and map quality.
   metrics::CloudEvaluationSettings evaluation_settings;
   metrics::CloudEvaluation evaluation;
@@ -44,8 +44,9 @@ struct CloudRegistrationOutcome {
 // a duplicate name; PipelineError for clouds that cannot be registered. With a moving `motion`,
 // every scan is first deskewed into its sensor's frame at its start (the clouds need per-point
 // time, load_timed_scan), through its initial extrinsic.
-CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, const std::optional<Extrinsics>& initial,
-                                         const std::string& initial_source, const PipelineConfig& config,
+CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds,
+                                         const std::optional<Extrinsics>& initial, const std::string& initial_source,
+                                         const PipelineConfig& config,
                                          const metrics::PointToPlaneSettings& evaluation = {},
                                          const core::BaseMotion& motion = {});
 

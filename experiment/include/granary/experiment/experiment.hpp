@@ -7,13 +7,13 @@
 #include <cstdint>
 #include <string>
 
+#include "granary/core/motion.hpp"
 #include "granary/metrics/accuracy_bound.hpp"
 #include "granary/metrics/map_quality.hpp"
 #include "granary/metrics/planar_consistency.hpp"
 #include "granary/metrics/point_to_plane.hpp"
 #include "granary/registration/pipeline.hpp"
 #include "granary/scenes/scene_spec.hpp"
-#include "granary/core/motion.hpp"
 #include "granary/sim/rig.hpp"
 
 namespace granary::experiment {
@@ -22,10 +22,10 @@ struct ExperimentConfig {
   std::string name = "default";
   std::string source = "<built-in default>";  // the file it was read from
   std::uint64_t seed = 1;
-  scenes::SceneSpec scene;  // default: the preset warehouse-equipment
+  scenes::SceneSpec scene;                                         // default: the preset warehouse-equipment
   Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();  // at t = 0, when every sweep starts
   core::BaseMotion motion;  // the robot's constant twist during the sweeps (none by default)
-  bool deskew = false;     // the pipeline removes the motion from each scan before registering
+  bool deskew = false;      // the pipeline removes the motion from each scan before registering
   sim::Rig rig;
   sim::PerturbationSettings initial_error;
   registration::PipelineSettings pipeline;

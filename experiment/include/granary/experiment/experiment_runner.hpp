@@ -5,15 +5,15 @@
 #include <string>
 #include <vector>
 
-#include "granary/metrics/accuracy_bound.hpp"
+#include "granary/core/lidar_point.hpp"
 #include "granary/experiment/experiment.hpp"
+#include "granary/metrics/accuracy_bound.hpp"
 #include "granary/metrics/map_quality.hpp"
 #include "granary/metrics/planar_consistency.hpp"
 #include "granary/metrics/point_to_plane.hpp"
 #include "granary/metrics/pose_error.hpp"
 #include "granary/registration/pipeline.hpp"
 #include "granary/scenes/scene.hpp"
-#include "granary/core/lidar_point.hpp"
 
 namespace granary::experiment {
 
@@ -27,8 +27,8 @@ struct ResultRow {
   registration::PairRegistration registration;
   std::string pair_kind;  // "sparse-dense", "sparse-sparse", "dense-dense"
   Eigen::Isometry3d T_target_source_gt = Eigen::Isometry3d::Identity();
-  metrics::PoseError initial_error;  // of T_target_source before registration
-  metrics::PoseError error;          // of the estimated T_target_source
+  metrics::PoseError initial_error;    // of T_target_source before registration
+  metrics::PoseError error;            // of the estimated T_target_source
   metrics::PoseError reference_error;  // of the estimated T_reference_source (= error when target is the reference)
   metrics::SymmetricPointToPlaneError point_to_plane;
 };
@@ -62,7 +62,7 @@ struct ExperimentOutcome {
   std::vector<MapEvaluation> maps;    // initial, each method, truth
   std::vector<std::string> warnings;  // e.g. "rear -> top: translation along x is unobservable ..."
   double simulation_ms = 0.0;
-  double evaluation_ms = 0.0;  // planar consistency, map quality and the bound
+  double evaluation_ms = 0.0;               // planar consistency, map quality and the bound
   std::vector<std::string> scene_warnings;  // repairs made to a loaded mesh
 
   const SimulatedSensor& sensor(const std::string& name) const;

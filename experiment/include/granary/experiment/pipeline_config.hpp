@@ -11,7 +11,7 @@ namespace granary::experiment {
 struct PipelineConfig {
   registration::PipelineSettings settings;
   registration::Method primary_method = registration::Method::kGicp;  // -> extrinsics_est.yaml
-  std::string source = "<defaults>";  // the file it was read from
+  std::string source = "<defaults>";                                  // the file it was read from
 };
 
 // The paper's parameters, reference by overlap, automatic overlap cropping.

@@ -16,7 +16,7 @@
 namespace granary::metrics {
 
 struct PointToPlaneSettings {
-  int k = 30;                         // paper
+  int k = 30;                            // paper
   double max_neighbor_distance_m = 1.5;  // source points whose nearest target point is farther
                                          // are outside the overlap and are not scored
   // A neighbourhood is a local plane only if it spreads in two directions: the middle
@@ -34,8 +34,7 @@ struct PointToPlaneError {
   std::size_t not_planar_points = 0;  // within reach of the target, but its neighbours a line
 };
 
-PointToPlaneError point_to_plane_error(const registration::Cloud& source_registered,
-                                       const registration::Cloud& target,
+PointToPlaneError point_to_plane_error(const registration::Cloud& source_registered, const registration::Cloud& target,
                                        const PointToPlaneSettings& settings);
 
 struct SymmetricPointToPlaneError {

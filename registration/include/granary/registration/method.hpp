@@ -14,7 +14,7 @@ namespace granary::registration {
 
 enum class Method { kIcp, kPointToPlaneIcp, kNdt, kGicp };
 
-std::string to_string(Method method);  // "icp", "p2plane_icp", "ndt", "gicp"
+std::string to_string(Method method);     // "icp", "p2plane_icp", "ndt", "gicp"
 std::string display_name(Method method);  // "ICP", "Point-to-Plane ICP", ...
 std::optional<Method> method_from_string(const std::string& name);
 std::vector<Method> all_methods();
@@ -27,8 +27,8 @@ struct RegistrationSettings {
   double euclidean_fitness_epsilon = 0.01;     // paper (relative MSE change for PCL's ICP)
   bool reciprocal_correspondences = true;      // paper; used by ICP and point-to-plane ICP
   int normal_k = 30;                           // paper's k; normals of point-to-plane ICP
-  int gicp_covariance_k = 30;  // the paper's k; PCL's default of 20 takes the neighbours of a
-                               // sparse LiDAR's points from one scan ring, a line, and biases GICP
+  int gicp_covariance_k = 30;                  // the paper's k; PCL's default of 20 takes the neighbours of a
+                                               // sparse LiDAR's points from one scan ring, a line, and biases GICP
   // Cells of 2 m hold several rings of a 16-beam LiDAR; at 1 m (PCL's example) most cells of a
   // sparse cloud hold one ring, a line, and NDT fails from the default initial error
   // (docs/registration.md, experiments/sweeps/ndt_resolution.yaml).
@@ -55,7 +55,6 @@ struct RegistrationResult {
 // Registers source onto target starting from T_target_source_init. Never throws for numerical
 // trouble: a failed registration is a result with converged = false.
 RegistrationResult register_pair(Method method, const Cloud& source, const Cloud& target,
-                                 const Eigen::Isometry3d& T_target_source_init,
-                                 const RegistrationSettings& settings);
+                                 const Eigen::Isometry3d& T_target_source_init, const RegistrationSettings& settings);
 
 }  // namespace granary::registration

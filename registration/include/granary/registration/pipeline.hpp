@@ -42,8 +42,8 @@ struct PipelineSettings {
   std::map<std::string, CropBox> crop_boxes_base;
   FootprintSettings footprint;
   double min_overlap_ratio = 0.05;  // a pair overlapping less is no edge of the overlap graph
-  double voxel_leaf_m = 0.1;   // paper
-  std::size_t min_points = 100;  // per cloud of a pair, after cropping and downsampling
+  double voxel_leaf_m = 0.1;        // paper
+  std::size_t min_points = 100;     // per cloud of a pair, after cropping and downsampling
   std::vector<Method> methods = all_methods();
   RegistrationSettings registration;
 
@@ -60,8 +60,8 @@ struct SensorCloud {
 struct PreparedPair {
   std::string source;
   std::string target;
-  Cloud::Ptr source_base;   // cropped and downsampled
-  Cloud::Ptr target_base;   // cropped and downsampled
+  Cloud::Ptr source_base;          // cropped and downsampled
+  Cloud::Ptr target_base;          // cropped and downsampled
   Cloud::Ptr source_cropped_base;  // cropped, full resolution (for evaluation)
   Cloud::Ptr target_cropped_base;  // cropped, full resolution (for evaluation)
   // Which points of each sensor's cloud the crop kept (ascending; the order of *_cropped_base),
@@ -90,14 +90,15 @@ struct PairRegistration {
 
 struct StarResult {
   ReferenceChoice reference;
-  std::vector<PairOverlap> overlaps;  // every pair of sensors, under the coarse extrinsics
-  std::vector<TreeEdge> edges;        // source -> target, breadth-first from the reference
-  std::vector<PreparedPair> pairs;    // one per edge
+  std::vector<PairOverlap> overlaps;            // every pair of sensors, under the coarse extrinsics
+  std::vector<TreeEdge> edges;                  // source -> target, breadth-first from the reference
+  std::vector<PreparedPair> pairs;              // one per edge
   std::vector<PairRegistration> registrations;  // edges x methods, edge-major
 };
 
 // Each sensor's footprint, learnt from its own cloud (overlap.hpp).
-std::vector<SensorFootprint> learn_footprints(const std::vector<SensorCloud>& sensors, const FootprintSettings& settings);
+std::vector<SensorFootprint> learn_footprints(const std::vector<SensorCloud>& sensors,
+                                              const FootprintSettings& settings);
 
 // The overlap of every pair of sensors; footprints[i] belongs to sensors[i].
 std::vector<PairOverlap> measure_overlaps(const std::vector<SensorCloud>& sensors,

@@ -13,10 +13,10 @@ namespace granary::scenes {
 // Grain poured onto a point: a cone whose flank stands at the angle of repose.
 struct GrainPile {
   Eigen::Vector2d center_xy_m = Eigen::Vector2d::Zero();
-  double height_m = 3.0;              // apex above the level
-  double repose_angle_rad = 0.4712;   // 27 deg: wheat, maize and barley lie at about 25-30 deg
-  double base_radius_m() const;       // height / tan(angle)
-  double volume_m3() const;           // the cone formula
+  double height_m = 3.0;             // apex above the level
+  double repose_angle_rad = 0.4712;  // 27 deg: wheat, maize and barley lie at about 25-30 deg
+  double base_radius_m() const;      // height / tan(angle)
+  double volume_m3() const;          // the cone formula
 };
 
 // Grain poured along a line (a conveyor's discharge): a prism with half-cone ends.
@@ -31,7 +31,7 @@ struct GrainRidge {
 struct RobotTrack {
   Eigen::Vector2d start_xy_m = Eigen::Vector2d::Zero();
   Eigen::Vector2d end_xy_m = Eigen::Vector2d::UnitX();
-  double gauge_m = 1.2;       // between the rut centres
+  double gauge_m = 1.2;  // between the rut centres
   double rut_width_m = 0.4;
   double depth_m = 0.08;
 };
@@ -40,7 +40,7 @@ struct GrainSurfaceParams {
   double cell_m = 2.0;                  // grid spacing of the height field
   double undulation_amplitude_m = 0.0;  // 0 = levelled flat
   double undulation_wavelength_m = 6.0;
-  std::uint64_t seed = 1;               // of the undulation
+  std::uint64_t seed = 1;  // of the undulation
   std::vector<GrainPile> piles;
   std::vector<GrainRidge> ridges;
   std::vector<RobotTrack> tracks;

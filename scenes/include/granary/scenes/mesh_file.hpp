@@ -31,15 +31,15 @@ struct MeshFileOptions {
 // What a mesh file holds and what is wrong with it, counted as read (before repair).
 struct MeshDiagnostics {
   std::size_t vertices = 0;
-  std::size_t faces = 0;            // the file's faces (polygons)
-  std::size_t triangles = 0;        // kept, after triangulation and repair
-  std::size_t nan_vertices = 0;     // vertices with a non-finite coordinate
-  std::size_t nan_faces = 0;        // faces dropped because they use one
-  std::size_t degenerate_faces = 0; // triangles of (near) zero area, dropped
-  std::size_t duplicate_faces = 0;  // triangles repeating another's three vertices, dropped
-  std::size_t open_edges = 0;       // edges with a face on one side only
-  std::size_t dropped_planes = 0;   // plane ids whose faces do not lie on one plane, removed
-  std::string label_source;         // "label file", "face properties", "face colours" or "none"
+  std::size_t faces = 0;             // the file's faces (polygons)
+  std::size_t triangles = 0;         // kept, after triangulation and repair
+  std::size_t nan_vertices = 0;      // vertices with a non-finite coordinate
+  std::size_t nan_faces = 0;         // faces dropped because they use one
+  std::size_t degenerate_faces = 0;  // triangles of (near) zero area, dropped
+  std::size_t duplicate_faces = 0;   // triangles repeating another's three vertices, dropped
+  std::size_t open_edges = 0;        // edges with a face on one side only
+  std::size_t dropped_planes = 0;    // plane ids whose faces do not lie on one plane, removed
+  std::string label_source;          // "label file", "face properties", "face colours" or "none"
 };
 
 struct LoadedMesh {

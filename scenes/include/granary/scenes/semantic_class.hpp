@@ -11,7 +11,7 @@ namespace granary::scenes {
 
 enum class SemanticClass : std::uint16_t {
   kUnknown = 0,
-  kGrain = 1,      // the grain surface the robot drives on
+  kGrain = 1,  // the grain surface the robot drives on
   kWall = 2,
   kRoof = 3,
   kColumn = 4,

@@ -73,7 +73,7 @@ struct Walkway {  // a deck with a handrail along a wall
   WallSide wall = WallSide::kNorth;
   double start_m = -10.0;  // along the wall, as for openings
   double end_m = 10.0;
-  double height_m = 5.0;   // deck surface above the grain
+  double height_m = 5.0;  // deck surface above the grain
   double width_m = 1.0;
 };
 

@@ -40,8 +40,8 @@ class EmbreeDevice {
 
 struct RayHit {
   bool hit = false;
-  double range_m = 0.0;  // distance along the unit direction
-  int face = -1;         // face index in the scene mesh
+  double range_m = 0.0;                              // distance along the unit direction
+  int face = -1;                                     // face index in the scene mesh
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit geometric normal, facing the ray
 };
 
@@ -55,7 +55,7 @@ struct FaceRecord {
   static FaceRecord of(int plane_id, scenes::SemanticClass label) {
     return {static_cast<std::uint32_t>(plane_id) << 8 | static_cast<std::uint32_t>(label)};
   }
-  std::int32_t plane_id() const { return static_cast<std::int32_t>(word) >> 8; }  // -1 if none
+  std::int32_t plane_id() const { return static_cast<std::int32_t>(word) >> 8; }    // -1 if none
   std::uint16_t label() const { return static_cast<std::uint16_t>(word & 0xffu); }  // scenes::SemanticClass
 };
 static_assert(sizeof(FaceRecord) == 4);

@@ -28,8 +28,8 @@ std::optional<LidarModel> lidar_model_by_name(const std::string& name);
 // paths inside a YAML file are relative to that file.
 LidarModel load_lidar_model(const std::string& path);
 // A catalogue name, or else a path (.yaml, .yml, .csv) relative to `base_dir`.
-LidarModel resolve_lidar_model(const std::string& name_or_path, const std::string& base_dir,
-                               const std::string& file, int line, const std::string& field);
+LidarModel resolve_lidar_model(const std::string& name_or_path, const std::string& base_dir, const std::string& file,
+                               int line, const std::string& field);
 
 // Applies a map of overrides (the physics fields of a model file, plus integration_time_s and
 // columns) to `model`; `field` is the dotted path of the map for messages.

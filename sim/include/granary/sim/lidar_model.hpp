@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "granary/sim/lidar_physics.hpp"
 #include "granary/core/units.hpp"
+#include "granary/sim/lidar_physics.hpp"
 
 namespace granary::sim {
 
@@ -41,9 +41,9 @@ struct RisleyPrism {
 struct RisleyPattern {
   RisleyPrism prism1;
   RisleyPrism prism2;
-  enum class Boresight { kX, kZ } boresight = Boresight::kX;  // forward-looking, or upward (Mid-360)
+  enum class Boresight { kX, kZ } boresight = Boresight::kX;                  // forward-looking, or upward (Mid-360)
   std::vector<Eigen::Vector2d> emitter_offsets_rad{Eigen::Vector2d::Zero()};  // (horizontal, vertical)
-  double point_rate_hz = 100000.0;  // all emitters together
+  double point_rate_hz = 100000.0;                                            // all emitters together
   double integration_time_s = 0.1;  // one frame; 0.1 .. 1 s for Livox front ends
 };
 

@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <string>
 
+#include "granary/core/lidar_point.hpp"
+#include "granary/core/motion.hpp"
 #include "granary/scenes/scene.hpp"
 #include "granary/sim/embree_scene.hpp"
 #include "granary/sim/lidar_model.hpp"
-#include "granary/core/lidar_point.hpp"
-#include "granary/core/motion.hpp"
 
 namespace granary::sim {
 
@@ -29,7 +29,7 @@ struct ScanRequest {
   // Robot motion during the scan; each point is then in the sensor frame of its firing time.
   core::BaseMotion motion;
   Eigen::Isometry3d T_base_sensor = Eigen::Isometry3d::Identity();  // where the motion applies
-  std::uint64_t noise_seed = 0;  // the seed of this scan's random stream
+  std::uint64_t noise_seed = 0;                                     // the seed of this scan's random stream
   Simd simd = Simd::kAuto;
 };
 

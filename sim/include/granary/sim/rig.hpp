@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "granary/sim/lidar_model.hpp"
 #include "granary/core/units.hpp"
+#include "granary/sim/lidar_model.hpp"
 
 namespace granary::sim {
 

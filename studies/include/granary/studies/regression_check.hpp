@@ -16,8 +16,8 @@ struct BaselineCheck {
   std::string method;
   int cell = -1;
   std::string metric;
-  double value = 0.0;      // the baseline's value
-  double tolerance = 0.0;  // how far it may move in the bad direction
+  double value = 0.0;             // the baseline's value
+  double tolerance = 0.0;         // how far it may move in the bad direction
   bool higher_is_better = false;  // success_rate, inlier_ratio; errors and times are lower-better
 };
 
@@ -33,6 +33,7 @@ struct Regression {
 std::vector<BaselineCheck> load_baseline(const std::string& path);
 
 // A report.json file, a directory holding report.json, or a sweep directory (results.sqlite).
-std::vector<Regression> check_against_baseline(const std::string& report_or_dir, const std::vector<BaselineCheck>& checks);
+std::vector<Regression> check_against_baseline(const std::string& report_or_dir,
+                                               const std::vector<BaselineCheck>& checks);
 
 }  // namespace granary::studies

@@ -3,9 +3,9 @@
 // A trial is committed in one transaction, so a killed sweep leaves whole trials only.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>

@@ -37,14 +37,13 @@ struct SweepSpec {
   // A fingerprint of the trial list: a store made by another spec is refused on --resume.
   std::string fingerprint() const;
 
-  std::string base_yaml;        // the experiment with the spec's overrides applied
+  std::string base_yaml;  // the experiment with the spec's overrides applied
 };
 
 // Throws ConfigError naming the spec file and the field. `experiment:` is "default" (the built-in
 // experiment) or a path relative to the spec file.
 SweepSpec load_sweep_spec(const std::string& path);
-SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& source_name,
-                           const std::string& base_dir);
+SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& source_name, const std::string& base_dir);
 
 struct SweepOptions {
   int jobs = 1;
