@@ -1,6 +1,6 @@
 // The physics of one return, defined once, in scalar form: a surface echo's signal, its reach and
 // dropout by the link budget, its range noise and the range gate (lidar_physics.hpp states the
-// model). The general echo path (lidar_simulator.cpp) and the portable packet path
+// model). The general echo path (general_echo_path.cpp) and the portable packet path
 // (packet_physics.cpp) call these functions; the AVX-512 packet path (packet_physics_avx512.cpp)
 // may include no such header and mirrors them lane-wise, with the same operations in the same
 // order (IEEE add, multiply, divide, square root, compare; no fused multiply-add, the library is
