@@ -7,6 +7,7 @@
 #include "granary/core/cloud_file.hpp"
 #include "granary/core/config_error.hpp"
 #include "pipeline_yaml.hpp"
+#include "prepared_pair.hpp"
 
 namespace granary::experiment {
 namespace {
@@ -50,11 +51,8 @@ void load_sensors(const std::vector<CloudInput>& clouds, const std::optional<Ext
 void score_clouds(const PipelineConfig& config, const metrics::PointToPlaneSettings& evaluation,
                   CloudRegistrationOutcome& out) {
   for (const auto& reg : out.star.registrations) {
-    const registration::PreparedPair* pair = nullptr;
-    for (const auto& p : out.star.pairs) {
-      if (p.source == reg.source && p.target == reg.target) pair = &p;
-    }
-    out.point_to_plane.push_back(metrics::pair_point_to_plane_error(*pair, reg.T_target_base_source_base, evaluation));
+    out.point_to_plane.push_back(metrics::pair_point_to_plane_error(detail::prepared_pair(out.star, reg),
+                                                                    reg.T_target_base_source_base, evaluation));
   }
   out.estimated.base_frame = out.initial.base_frame;
   out.estimated.sensors.push_back(

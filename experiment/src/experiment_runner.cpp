@@ -11,6 +11,7 @@
 #include "granary/sim/embree_scene.hpp"
 #include "granary/sim/lidar_simulator.hpp"
 #include "granary/sim/random.hpp"
+#include "prepared_pair.hpp"
 
 namespace granary::experiment {
 namespace {
@@ -168,14 +169,6 @@ registration::StarResult register_sensors(const ExperimentConfig& config, const 
   return registration::register_star(clouds, config.pipeline);
 }
 
-const registration::PreparedPair& prepared_pair(const registration::StarResult& star, const std::string& source,
-                                                const std::string& target) {
-  for (const auto& p : star.pairs) {
-    if (p.source == source && p.target == target) return p;
-  }
-  throw std::logic_error("no prepared pair " + source + " -> " + target);
-}
-
 // One registration against truth: its pose errors (and the initial one's) and its
 // point-to-plane error on the region it registered.
 ResultRow score_result(const ExperimentOutcome& out, const registration::PairRegistration& reg) {
@@ -191,7 +184,7 @@ ResultRow score_result(const ExperimentOutcome& out, const registration::PairReg
   const SimulatedSensor& reference = out.sensor(reg.reference);
   row.reference_error =
       metrics::pose_error(reference.mount.T_base_sensor.inverse() * source.mount.T_base_sensor, reg.T_reference_source);
-  row.point_to_plane = metrics::pair_point_to_plane_error(prepared_pair(out.star, reg.source, reg.target),
+  row.point_to_plane = metrics::pair_point_to_plane_error(detail::prepared_pair(out.star, reg),
                                                           reg.T_target_base_source_base, out.config.point_to_plane);
   return row;
 }
