@@ -18,7 +18,8 @@ granary_test_binary(core_tests granary_core
   core/config_reader_test.cpp
   core/file_name_test.cpp
   core/png_image_test.cpp
-  core/cloud_file_test.cpp)
+  core/cloud_file_test.cpp
+  core/yaml_text_test.cpp)
 granary_test_binary(scenes_tests granary_scenes
   scenes/scene_test.cpp
   scenes/warehouse_test.cpp
@@ -69,7 +70,8 @@ granary_test_binary(apps_tests granary_studies
   apps/cli_test.cpp
   apps/cli_scene_test.cpp
   apps/register_cli_test.cpp
-  apps/sweep_cli_test.cpp)
+  apps/sweep_cli_test.cpp
+  apps/duplicate_key_cli_test.cpp)
 add_dependencies(apps_tests granary)
 
 # The layering (docs/conventions.md#layers): no #include or link reaches a layer above, and the

@@ -5,6 +5,7 @@
 #include "granary/core/config_error.hpp"
 #include "granary/core/config_reader.hpp"
 #include "granary/core/pose.hpp"
+#include "granary/core/yaml_text.hpp"
 #include "granary/experiment/experiment.hpp"
 #include "granary/scenes/scene_yaml.hpp"
 #include "granary/sim/lidar_catalogue.hpp"
@@ -149,12 +150,7 @@ ExperimentConfig default_experiment() {
 }
 
 ExperimentConfig parse_experiment(const std::string& yaml_text, const std::string& source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw core::ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
-  }
+  const YAML::Node root = core::parse_yaml(yaml_text, source_name);
   try {
     return parse_document(root, source_name);
   } catch (const YAML::Exception& e) {  // a shape yaml-cpp itself rejects

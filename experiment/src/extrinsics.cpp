@@ -11,6 +11,7 @@
 #include "granary/core/config_error.hpp"
 #include "granary/core/config_reader.hpp"
 #include "granary/core/pose.hpp"
+#include "granary/core/yaml_text.hpp"
 
 namespace granary::experiment {
 namespace {
@@ -58,12 +59,7 @@ void write_extrinsics_yaml(const std::string& path, const Extrinsics& extrinsics
 }
 
 Extrinsics parse_extrinsics_yaml(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw core::ConfigError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
-  }
+  const YAML::Node root = core::parse_yaml(yaml_text, source);
   if (!root || !root.IsMap()) throw core::ConfigError(source, 0, "", "expected a map with base_frame and sensors");
   Extrinsics x;
   try {

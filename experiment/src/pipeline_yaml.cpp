@@ -6,6 +6,7 @@
 
 #include "granary/core/config_error.hpp"
 #include "granary/core/pose.hpp"
+#include "granary/core/yaml_text.hpp"
 #include "granary/experiment/pipeline_config.hpp"
 
 namespace granary::experiment {
@@ -143,12 +144,7 @@ PipelineConfig default_pipeline_config() {
 PipelineConfig parse_pipeline_config(const std::string& yaml_text, const std::string& source_name) {
   PipelineConfig c = default_pipeline_config();
   c.source = source_name;
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw core::ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
-  }
+  const YAML::Node root = core::parse_yaml(yaml_text, source_name);
   if (!root || root.IsNull()) return c;
   if (!root.IsMap()) throw core::ConfigError(source_name, 0, "", "expected a YAML map of pipeline fields");
   try {

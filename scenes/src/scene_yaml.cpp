@@ -7,6 +7,7 @@
 
 #include "granary/core/config_error.hpp"
 #include "granary/core/units.hpp"
+#include "granary/core/yaml_text.hpp"
 
 namespace granary::scenes {
 namespace {
@@ -332,13 +333,15 @@ scenes::SceneSpec preset_scene(const std::string& name) {
         "expected a preset name (one of " + joined(scenes::preset_names()) + "), a SCENE.yaml or a mesh file");
   }
   const std::string source = "scenes/presets/" + name + ".yaml";
-  scenes::SceneSpec spec = with_yaml_errors(source, [&] { return parse_scene_document(YAML::Load(text), source); });
+  scenes::SceneSpec spec =
+      with_yaml_errors(source, [&] { return parse_scene_document(core::parse_yaml(text, source), source); });
   spec.preset = name;
   return spec;
 }
 
 scenes::SceneSpec parse_scene_yaml(const std::string& yaml_text, const std::string& source_name) {
-  return with_yaml_errors(source_name, [&] { return parse_scene_document(YAML::Load(yaml_text), source_name); });
+  return with_yaml_errors(source_name,
+                          [&] { return parse_scene_document(core::parse_yaml(yaml_text, source_name), source_name); });
 }
 
 scenes::SceneSpec load_scene_yaml(const std::string& path) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "granary/core/pose.hpp"
+#include "granary/core/yaml_text.hpp"
 #include "granary/scenes/semantic_class.hpp"
 
 namespace granary::sim {
@@ -171,16 +172,8 @@ LidarModel read_model(core::MapReader& f, const std::string& name, const std::st
   return m;
 }
 
-YAML::Node load_yaml(const std::string& text, const std::string& file) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw core::ConfigError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "expected valid YAML: " + e.msg);
-  }
-}
-
 const YAML::Node& catalogue() {
-  static const YAML::Node root = load_yaml(lidar_catalogue_yaml(), "sim/catalogue/lidars.yaml");
+  static const YAML::Node root = core::parse_yaml(lidar_catalogue_yaml(), "sim/catalogue/lidars.yaml");
   return root;
 }
 
@@ -225,7 +218,7 @@ LidarModel load_lidar_model(const std::string& path) {
   if (!in) throw core::ConfigError(path, 0, "", "expected a readable LiDAR model file");
   std::stringstream text;
   text << in.rdbuf();
-  const YAML::Node root = load_yaml(text.str(), path);
+  const YAML::Node root = core::parse_yaml(text.str(), path);
   try {
     core::MapReader f(path, root, "");
     const std::string name = f.text("name", stem);

@@ -11,6 +11,7 @@
 #include "granary/core/config_error.hpp"
 #include "granary/core/config_reader.hpp"
 #include "granary/core/random.hpp"
+#include "granary/core/yaml_text.hpp"
 #include "granary/studies/sweep.hpp"
 
 namespace granary::studies {
@@ -82,12 +83,7 @@ void merge_into(YAML::Node base, const YAML::Node& overrides) {
 int line_of(const YAML::Exception& e) { return e.mark.line >= 0 ? e.mark.line + 1 : 0; }
 
 YAML::Node load_spec_root(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw core::ConfigError(source, line_of(e), "", "invalid YAML: " + e.msg);
-  }
+  const YAML::Node root = core::parse_yaml(yaml_text, source);
   if (!root || !root.IsMap()) {
     throw core::ConfigError(source, 0, "", "expected a map with name, experiment, seeds and grid or random");
   }
@@ -107,7 +103,7 @@ std::string read_experiment_text(core::MapReader& r, const std::string& base_dir
 
 // The experiment every trial starts from: `overrides` applied to the experiment's text.
 std::string with_overrides(core::MapReader& r, const std::string& experiment_text) {
-  YAML::Node base = YAML::Load(experiment_text);
+  YAML::Node base = core::parse_yaml(experiment_text, r.text("experiment", "default"));
   if (r.has("overrides")) {
     const YAML::Node o = r.node("overrides");
     if (!o.IsMap()) r.fail("overrides", "expected a map of experiment fields");
