@@ -89,7 +89,7 @@ int evaluate(const EvaluateOptions& o) {
     if (!out) throw std::runtime_error((fs::path(o.out) / name).string() + ": cannot write");
   };
   write("report.json", j.dump(2) + "\n");
-  const std::string md = experiment::cloud_evaluation_markdown(e, o.extrinsics);
+  const std::string md = experiment::cloud_evaluation_markdown(e, o.extrinsics, "granary evaluate");
   write("report.md", md);
   experiment::write_top_view_png((fs::path(o.out) / "top_view.png").string(), *e.merged, e.merged_sensor_index);
   std::cout << md << "\nwrote " << o.out << "/report.json, " << o.out << "/report.md, " << o.out << "/top_view.png\n";

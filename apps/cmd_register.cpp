@@ -2,7 +2,6 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +21,8 @@ struct RegisterOptions {
   std::vector<std::string> clouds;  // NAME=FILE
   std::string init;
   std::string config;
+  std::string base_frame = experiment::kDefaultBaseFrame;
+  bool base_frame_given = false;
   std::string out = "granary-register";
   std::vector<double> velocity_mps;  // empty: not moving
   double yaw_rate_deg_s = 0.0;
@@ -30,8 +31,13 @@ struct RegisterOptions {
 int run(const RegisterOptions& options) {
   std::vector<experiment::CloudInput> clouds;
   for (const auto& arg : options.clouds) clouds.push_back(parse_cloud_argument(arg));
-  std::optional<experiment::Extrinsics> initial;
-  if (!options.init.empty()) initial = experiment::read_extrinsics_yaml(options.init);
+  const experiment::Extrinsics initial = options.init.empty() ? experiment::identity_start(clouds, options.base_frame)
+                                                              : experiment::read_extrinsics_yaml(options.init);
+  if (options.base_frame_given && initial.base_frame != options.base_frame) {
+    throw core::ConfigError("--base-frame", 0, "",
+                            "expected no --base-frame, or the base frame of " + options.init + " ('" +
+                                initial.base_frame + "'), got '" + options.base_frame + "'");
+  }
   const experiment::PipelineConfig config =
       options.config.empty() ? experiment::default_pipeline_config() : experiment::load_pipeline_config(options.config);
   core::BaseMotion motion;
@@ -46,11 +52,11 @@ int run(const RegisterOptions& options) {
     throw core::ConfigError("--yaw-rate-deg-s", 0, "", "expected a finite number");
   motion.yaw_rate_radps = core::deg_to_rad(options.yaw_rate_deg_s);
   const experiment::CloudRegistrationOutcome outcome =
-      experiment::register_clouds(clouds, initial, options.init, config, {}, motion);
+      experiment::register_clouds(clouds, initial, options.init.empty() ? "--init" : options.init, config, {}, motion);
   experiment::write_cloud_outputs(outcome, options.out);
   std::cout << experiment::cloud_table(outcome);
   std::cout << "\nwrote " << options.out << "/extrinsics_est.yaml (+ .urdf, _static_tf.txt), " << options.out
-            << "/merged.ply, " << options.out << "/report.json\n";
+            << "/merged.ply, " << options.out << "/top_view.png, " << options.out << "/report.json\n";
   return kExitOk;
 }
 
@@ -63,6 +69,10 @@ Command add_register_command(CLI::App& app) {
   cmd->add_option("--cloud", options->clouds, "a sensor's cloud, NAME=FILE.pcd|ply (at least two)")->required();
   cmd->add_option("--init", options->init,
                   "coarse extrinsics YAML (T_base_sensor per NAME; may be omitted for two roughly aligned clouds)");
+  cmd->add_option("--base-frame", options->base_frame,
+                  "the robot's frame, parent of every sensor, when no --init names one")
+      ->capture_default_str()
+      ->each([options](const std::string&) { options->base_frame_given = true; });
   cmd->add_option("--config", options->config, "pipeline YAML (the fields of an experiment's pipeline: block)");
   cmd->add_option("--velocity-mps", options->velocity_mps,
                   "the robot's velocity during the scans, VX,VY,VZ in the base frame: deskew every scan first "

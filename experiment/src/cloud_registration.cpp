@@ -24,23 +24,26 @@ registration::Cloud::Ptr load_sensor_cloud(const CloudInput& input, const core::
   return cloud;
 }
 
-// Every input loaded with its initial extrinsic (identity without `initial`), names checked.
-void load_sensors(const std::vector<CloudInput>& clouds, const std::optional<Extrinsics>& initial,
-                  const std::string& initial_source, CloudRegistrationOutcome& out) {
-  out.initial.base_frame = initial ? initial->base_frame : clouds.front().name;
+// Every input loaded with its initial extrinsic, names checked.
+void load_sensors(const std::vector<CloudInput>& clouds, const Extrinsics& initial, const std::string& initial_source,
+                  CloudRegistrationOutcome& out) {
+  out.initial.base_frame = initial.base_frame;
   for (const auto& c : clouds) {
     for (const auto& s : out.sensors) {
       if (s.name == c.name)
         throw core::ConfigError("--cloud", 0, "", "expected unique sensor names, got '" + c.name + "' twice");
     }
-    Eigen::Isometry3d T_base_sensor = Eigen::Isometry3d::Identity();
-    if (initial) {
-      const NamedExtrinsic* e = initial->find(c.name);
-      if (e == nullptr)
-        throw core::ConfigError(initial_source, 0, "sensors." + c.name,
-                                "expected the extrinsic of cloud '" + c.name + "'");
-      T_base_sensor = e->T_base_sensor;
+    if (c.name == initial.base_frame) {
+      throw core::ConfigError("--cloud", 0, "",
+                              "expected a sensor name other than the base frame '" + c.name +
+                                  "' (a frame cannot be its own parent; see --base-frame)");
     }
+    const NamedExtrinsic* e = initial.find(c.name);
+    if (e == nullptr) {
+      throw core::ConfigError(initial_source, 0, "sensors." + c.name,
+                              "expected the extrinsic of cloud '" + c.name + "'");
+    }
+    const Eigen::Isometry3d T_base_sensor = e->T_base_sensor;
     out.sensors.push_back({c.name, load_sensor_cloud(c, out.motion, T_base_sensor), T_base_sensor});
     out.initial.sensors.push_back({c.name, T_base_sensor});
   }
@@ -79,15 +82,22 @@ const registration::SensorCloud& CloudRegistrationOutcome::sensor(const std::str
   throw std::out_of_range("no cloud named '" + name + "'");
 }
 
-CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds,
-                                         const std::optional<Extrinsics>& initial, const std::string& initial_source,
-                                         const PipelineConfig& config, const metrics::PointToPlaneSettings& evaluation,
-                                         const core::BaseMotion& motion) {
-  if (clouds.size() < 2) throw core::ConfigError("--cloud", 0, "", "expected at least two clouds NAME=FILE");
-  if (!initial && clouds.size() != 2) {
+Extrinsics identity_start(const std::vector<CloudInput>& clouds, const std::string& base_frame) {
+  if (clouds.size() != 2) {
     throw core::ConfigError("--init", 0, "",
                             "expected coarse extrinsics for more than two clouds (only a pair may start at identity)");
   }
+  Extrinsics x;
+  x.base_frame = base_frame;
+  for (const auto& c : clouds) x.sensors.push_back({c.name, Eigen::Isometry3d::Identity()});
+  return x;
+}
+
+CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, const Extrinsics& initial,
+                                         const std::string& initial_source, const PipelineConfig& config,
+                                         const metrics::PointToPlaneSettings& evaluation,
+                                         const core::BaseMotion& motion) {
+  if (clouds.size() < 2) throw core::ConfigError("--cloud", 0, "", "expected at least two clouds NAME=FILE");
   CloudRegistrationOutcome out;
   out.config = config;
   out.motion = motion;

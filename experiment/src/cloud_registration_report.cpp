@@ -102,14 +102,16 @@ void write_cloud_outputs(const CloudRegistrationOutcome& o, const std::string& d
   fs::create_directories(dir);
   const fs::path d(dir);
   detail::write_text_file((d / "report.json").string(), cloud_report_json(o).dump(2) + "\n");
-  detail::write_text_file((d / "report.md").string(),
-                          cloud_evaluation_markdown(o.evaluation, (d / "extrinsics_est.yaml").string()));
+  detail::write_text_file(
+      (d / "report.md").string(),
+      cloud_evaluation_markdown(o.evaluation, (d / "extrinsics_est.yaml").string(), "granary register"));
   write_extrinsics_yaml((d / "extrinsics_est.yaml").string(), o.estimated,
                         "granary register: estimated T_base_sensor by " +
                             registration::to_string(o.config.primary_method) + "; the reference '" +
                             o.star.reference.sensor + "' keeps its initial extrinsic");
-  detail::write_text_file((d / "extrinsics_est.urdf").string(), urdf_joints(o.estimated));
+  detail::write_text_file((d / "extrinsics_est.urdf").string(), urdf_robot(o.estimated));
   detail::write_text_file((d / "extrinsics_est_static_tf.txt").string(), static_transform_commands(o.estimated));
+  write_top_view_png((d / "top_view.png").string(), *o.evaluation.merged, o.evaluation.merged_sensor_index);
   pcl::PointCloud<pcl::PointXYZRGB> merged;
   for (std::size_t i = 0; i < o.sensors.size(); ++i) {
     const auto& s = o.sensors[i];

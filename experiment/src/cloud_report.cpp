@@ -61,9 +61,10 @@ nlohmann::json cloud_evaluation_json(const metrics::CloudEvaluation& e,
   return j;
 }
 
-std::string cloud_evaluation_markdown(const metrics::CloudEvaluation& e, const std::string& extrinsics_file) {
+std::string cloud_evaluation_markdown(const metrics::CloudEvaluation& e, const std::string& extrinsics_file,
+                                      const std::string& title) {
   std::ostringstream out;
-  out << "# granary evaluate\n\nExtrinsics `" << extrinsics_file << "`, reference `" << e.reference
+  out << "# " << title << "\n\nExtrinsics `" << extrinsics_file << "`, reference `" << e.reference
       << "`. Definitions: docs/metrics.md.\n\n## Point-to-plane error\n\n"
       << "| Pair | Mean (m) | Median (m) | RMSE (m) | Scored points |";
   const bool truth = e.map_truth.has_value();

@@ -7,6 +7,7 @@
 #include "granary/core/pose.hpp"
 #include "granary/core/yaml_text.hpp"
 #include "granary/experiment/experiment.hpp"
+#include "granary/experiment/extrinsics.hpp"
 #include "granary/scenes/scene_yaml.hpp"
 #include "granary/sim/lidar_catalogue.hpp"
 #include "pipeline_yaml.hpp"
@@ -88,6 +89,9 @@ ExperimentConfig parse_document(const YAML::Node& root, const std::string& sourc
       sim::SensorMount mount = read_sensor(s);
       s.reject_unknown();
       if (c.rig.has(mount.name)) s.fail("name", "expected unique sensor names, got '" + mount.name + "' twice");
+      if (mount.name == kDefaultBaseFrame) {
+        s.fail("name", "expected a name other than the base frame '" + kDefaultBaseFrame + "'");
+      }
       c.rig.sensors.push_back(mount);
     }
     // The default crop boxes belong to the default rig: a rig of one's own brings its own.

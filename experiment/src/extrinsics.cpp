@@ -2,9 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,12 +17,46 @@
 namespace granary::experiment {
 namespace {
 
-// Enough digits that a write-read round trip is exact to well below a micrometre.
+// The shortest text that reads back to the same double (at most 17 significant digits), so a
+// write-read round trip is exact; never "-0", which some parsers keep as a distinct value.
 std::string number(double v) {
-  if (v == 0.0) v = 0.0;  // no "-0"
-  char text[40];
-  std::snprintf(text, sizeof text, "%.12g", v);
-  return text;
+  if (v == 0.0) v = 0.0;
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+  return std::string(text, end);
+}
+
+std::vector<std::string> numbers(std::initializer_list<double> values) {
+  std::vector<std::string> out;
+  for (double v : values) out.push_back(number(v));
+  return out;
+}
+
+// Frame names go into XML attributes as they are; escape what would end the attribute.
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -35,7 +70,6 @@ const NamedExtrinsic* Extrinsics::find(const std::string& sensor) const {
 
 void write_extrinsics_yaml(const std::string& path, const Extrinsics& extrinsics, const std::string& comment) {
   YAML::Emitter y;
-  y.SetDoublePrecision(15);
   y << YAML::Comment(comment) << YAML::Newline;
   y << YAML::BeginMap;
   y << YAML::Key << "base_frame" << YAML::Value << extrinsics.base_frame;
@@ -47,9 +81,9 @@ void write_extrinsics_yaml(const std::string& path, const Extrinsics& extrinsics
     y << YAML::Key << e.sensor << YAML::Value << YAML::BeginMap;
     y << YAML::Key << "parent_frame" << YAML::Value << extrinsics.base_frame;
     y << YAML::Key << "child_frame" << YAML::Value << e.sensor;
-    y << YAML::Key << "xyz_m" << YAML::Value << YAML::Flow << std::vector<double>{t.x(), t.y(), t.z()};
-    y << YAML::Key << "quaternion_xyzw" << YAML::Value << YAML::Flow << std::vector<double>{q.x(), q.y(), q.z(), q.w()};
-    y << YAML::Key << "rpy_deg" << YAML::Value << YAML::Flow << std::vector<double>{rpy.x(), rpy.y(), rpy.z()};
+    y << YAML::Key << "xyz_m" << YAML::Value << YAML::Flow << numbers({t.x(), t.y(), t.z()});
+    y << YAML::Key << "quaternion_xyzw" << YAML::Value << YAML::Flow << numbers({q.x(), q.y(), q.z(), q.w()});
+    y << YAML::Key << "rpy_deg" << YAML::Value << YAML::Flow << numbers({rpy.x(), rpy.y(), rpy.z()});
     y << YAML::EndMap;
   }
   y << YAML::EndMap << YAML::EndMap;
@@ -74,6 +108,10 @@ Extrinsics parse_extrinsics_yaml(const std::string& yaml_text, const std::string
       NamedExtrinsic e;
       e.sensor = s.text("child_frame", name);
       if (e.sensor != name) s.fail("child_frame", "expected the sensor's name '" + name + "', got '" + e.sensor + "'");
+      if (name == x.base_frame) {
+        s.fail("child_frame",
+               "expected a sensor name other than the base frame '" + name + "' (a frame cannot be its own parent)");
+      }
       const std::string parent = s.text("parent_frame", x.base_frame);
       if (parent != x.base_frame) {
         s.fail("parent_frame", "expected the base frame '" + x.base_frame + "', got '" + parent + "'");
@@ -126,29 +164,42 @@ Extrinsics read_extrinsics_yaml(const std::string& path) {
   return parse_extrinsics_yaml(core::read_text_file(path, "extrinsics file"), path);
 }
 
-std::string urdf_joints(const Extrinsics& x) {
+std::string urdf_robot(const Extrinsics& x, const std::string& robot_name) {
   std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n<robot name=\"" << xml_escaped(robot_name) << "\">\n";
+  out << "  <link name=\"" << xml_escaped(x.base_frame) << "\"/>\n";
+  for (const auto& e : x.sensors) out << "  <link name=\"" << xml_escaped(e.sensor) << "\"/>\n";
   for (const auto& e : x.sensors) {
     const Eigen::Vector3d t = e.T_base_sensor.translation();
     const Eigen::Vector3d rpy = core::rpy_of(e.T_base_sensor.linear());
-    out << "<joint name=\"" << e.sensor << "_joint\" type=\"fixed\">\n"
-        << "  <parent link=\"" << x.base_frame << "\"/>\n"
-        << "  <child link=\"" << e.sensor << "\"/>\n"
-        << "  <origin xyz=\"" << number(t.x()) << " " << number(t.y()) << " " << number(t.z()) << "\" rpy=\""
+    out << "  <joint name=\"" << xml_escaped(e.sensor) << "_joint\" type=\"fixed\">\n"
+        << "    <parent link=\"" << xml_escaped(x.base_frame) << "\"/>\n"
+        << "    <child link=\"" << xml_escaped(e.sensor) << "\"/>\n"
+        << "    <origin xyz=\"" << number(t.x()) << " " << number(t.y()) << " " << number(t.z()) << "\" rpy=\""
         << number(rpy.x()) << " " << number(rpy.y()) << " " << number(rpy.z()) << "\"/>\n"
-        << "</joint>\n";
+        << "  </joint>\n";
   }
+  out << "</robot>\n";
   return out.str();
 }
 
 std::string static_transform_commands(const Extrinsics& x) {
   std::ostringstream out;
+  out << "# ROS 2 (Humble and later)\n";
   for (const auto& e : x.sensors) {
     const Eigen::Vector3d t = e.T_base_sensor.translation();
     const Eigen::Quaterniond q(e.T_base_sensor.linear());
     out << "ros2 run tf2_ros static_transform_publisher --x " << number(t.x()) << " --y " << number(t.y()) << " --z "
         << number(t.z()) << " --qx " << number(q.x()) << " --qy " << number(q.y()) << " --qz " << number(q.z())
         << " --qw " << number(q.w()) << " --frame-id " << x.base_frame << " --child-frame-id " << e.sensor << "\n";
+  }
+  out << "# ROS 1 (x y z qx qy qz qw frame_id child_frame_id)\n";
+  for (const auto& e : x.sensors) {
+    const Eigen::Vector3d t = e.T_base_sensor.translation();
+    const Eigen::Quaterniond q(e.T_base_sensor.linear());
+    out << "rosrun tf2_ros static_transform_publisher " << number(t.x()) << " " << number(t.y()) << " " << number(t.z())
+        << " " << number(q.x()) << " " << number(q.y()) << " " << number(q.z()) << " " << number(q.w()) << " "
+        << x.base_frame << " " << e.sensor << "\n";
   }
   return out.str();
 }

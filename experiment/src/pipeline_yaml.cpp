@@ -61,10 +61,12 @@ void read_pipeline(core::MapReader& r, registration::PipelineSettings& p, regist
   } else {
     r.node("methods");
   }
-  if (r.has("primary_method"))
+  if (r.has("primary_method")) {
     primary = read_method(r, r.node("primary_method"), r.field("primary_method"));
-  else
+  } else {
     r.node("primary_method");
+    if (r.has("methods")) primary = p.methods.front();  // a list without its primary: the first listed
+  }
   bool primary_listed = false;
   for (auto m : p.methods) primary_listed |= m == primary;
   if (!primary_listed) r.fail("primary_method", "expected one of the methods listed in pipeline.methods");

@@ -21,7 +21,6 @@
 namespace granary::experiment {
 namespace {
 
-constexpr const char* kBaseFrame = "base_link";
 using detail::number_or_null;
 using detail::padded;
 
@@ -306,7 +305,7 @@ void write_outputs(const ExperimentOutcome& o, const std::string& dir) {
   Extrinsics gt;
   Extrinsics init;
   Extrinsics est;
-  gt.base_frame = init.base_frame = est.base_frame = kBaseFrame;
+  gt.base_frame = init.base_frame = est.base_frame = kDefaultBaseFrame;
   for (const auto& s : o.sensors) {
     core::write_scan_pcd((fs::path(dir) / "clouds" / (s.mount.name + ".pcd")).string(), s.scan);
     gt.sensors.push_back({s.mount.name, s.mount.T_base_sensor});
@@ -325,7 +324,7 @@ void write_outputs(const ExperimentOutcome& o, const std::string& dir) {
   write_extrinsics_yaml((fs::path(dir) / "extrinsics_est.yaml").string(), est,
                         "granary: estimated T_base_sensor by " + registration::to_string(o.config.primary_method) +
                             "; the reference '" + o.star.reference.sensor + "' keeps its initial extrinsic");
-  detail::write_text_file((fs::path(dir) / "extrinsics_est.urdf").string(), urdf_joints(est));
+  detail::write_text_file((fs::path(dir) / "extrinsics_est.urdf").string(), urdf_robot(est));
   detail::write_text_file((fs::path(dir) / "extrinsics_est_static_tf.txt").string(), static_transform_commands(est));
 }
 

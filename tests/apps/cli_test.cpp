@@ -1,6 +1,7 @@
 // The command line as a user meets it: exit codes, one-line errors, nothing written on bad input.
 #include <nlohmann/json.hpp>
 
+#include "../urdf_tree.hpp"
 #include "cli_fixture.hpp"
 
 namespace {
@@ -63,6 +64,10 @@ TEST_F(CliTest, RunWritesTheReportTheCloudsAndTheExtrinsics) {
   const auto report = nlohmann::json::parse(slurp(dir / "out" / "report.json"));
   EXPECT_EQ(report["seed"], 4);  // --seed overrides the file
   EXPECT_EQ(report["results"].size(), 4u);
+  EXPECT_EQ(report["primary_method"], "icp");  // methods listed without primary_method: the first
+  std::string root;
+  EXPECT_EQ(urdf_tree_problem(slurp(dir / "out" / "extrinsics_est.urdf"), &root), "");
+  EXPECT_EQ(root, "base_link");
 }
 
 TEST_F(CliTest, SimulateWritesCloudsAndBothExtrinsics) {

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../urdf_tree.hpp"
 #include "cli_fixture.hpp"
 #include "granary/core/cloud_file.hpp"
 #include "granary/core/pose.hpp"
@@ -42,15 +43,19 @@ class RegisterCliTest : public CliTest {
 
 TEST_F(RegisterCliTest, RecoversTheRigFromPcdFilesAndCoarseExtrinsics) {
   simulate(2);
-  write("pipeline.yaml", "methods: [gicp]\n");
+  write("pipeline.yaml", "methods: [gicp]\n");  // its primary method: the only one listed
   const Outcome r = granary("register" + clouds() + " --init " + (dir / "sim" / "extrinsics_init.yaml").string() +
                             " --config " + (dir / "pipeline.yaml").string() + " --out " + (dir / "reg").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("reference 'top'"), std::string::npos) << r.out;
   for (const char* f : {"report.json", "report.md", "extrinsics_est.yaml", "extrinsics_est.urdf",
-                        "extrinsics_est_static_tf.txt", "merged.ply"}) {
+                        "extrinsics_est_static_tf.txt", "merged.ply", "top_view.png"}) {
     EXPECT_TRUE(fs::exists(dir / "reg" / f)) << f;
   }
+  const std::string md = slurp(dir / "reg" / "report.md");
+  EXPECT_EQ(md.rfind("# granary register\n", 0), 0u) << md.substr(0, 80);
+  EXPECT_NE(md.find("(top_view.png)"), std::string::npos);
+  EXPECT_EQ(granary::testing::urdf_tree_problem(slurp(dir / "reg" / "extrinsics_est.urdf")), "");
   const Extrinsics gt = read_extrinsics_yaml((dir / "sim" / "extrinsics_gt.yaml").string());
   const Extrinsics est = read_extrinsics_yaml((dir / "reg" / "extrinsics_est.yaml").string());
   for (const char* s : {"front", "rear"}) {
@@ -133,7 +138,12 @@ TEST_F(RegisterCliTest, TwoRoughlyAlignedCloudsNeedNoInitialExtrinsics) {
               " --cloud front=" + (dir / "front_in_top.ply").string() + " --out " + (dir / "reg").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Extrinsics est = read_extrinsics_yaml((dir / "reg" / "extrinsics_est.yaml").string());
-  EXPECT_EQ(est.base_frame, "top");  // the first cloud's frame is the base
+  EXPECT_EQ(est.base_frame, "base_link");  // the ROS name when nothing names the base
+  std::string root;
+  EXPECT_EQ(granary::testing::urdf_tree_problem(slurp(dir / "reg" / "extrinsics_est.urdf"), &root), "");
+  EXPECT_EQ(root, "base_link");
+  EXPECT_EQ(slurp(dir / "reg" / "extrinsics_est_static_tf.txt").find("--frame-id top --child-frame-id top"),
+            std::string::npos);
   const Extrinsics gt = read_extrinsics_yaml((dir / "sim" / "extrinsics_gt.yaml").string());
   // est's "front" is the frame of front_in_top.ply: T_top_front_est * T_front_in_top^-1 ...
   const Eigen::Isometry3d T_top_front_est = relative(est, "top", "front") * relative(init, "top", "front");
@@ -177,7 +187,35 @@ TEST_F(RegisterCliTest, BadInputIsOneLineAndExitTwo) {
   EXPECT_NE(r.err.find("bad.yaml: reference: expected auto, by-density or one of the clouds (top, front"),
             std::string::npos)
       << r.err;
+
+  // No joint from a frame to itself: a cloud named like the base frame, and a --base-frame that
+  // contradicts --init.
+  const std::string pair = " --cloud base_link=" + (dir / "sim" / "clouds" / "top.pcd").string() +
+                           " --cloud front=" + (dir / "sim" / "clouds" / "front.pcd").string();
+  r = granary("register" + pair + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("--cloud: expected a sensor name other than the base frame 'base_link'"), std::string::npos)
+      << r.err;
+  r = granary("register" + clouds() + init + " --base-frame body" + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--base-frame: expected no --base-frame, or the base frame of"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "reg"));
+}
+
+TEST_F(RegisterCliTest, BaseFrameNamesTheParentOfAPairRegisteredWithoutInit) {
+  simulate(1);
+  write("pipeline.yaml", "methods: [gicp]\n");
+  const Outcome r = granary("register --cloud top=" + (dir / "sim" / "clouds" / "top.pcd").string() +
+                            " --cloud front=" + (dir / "sim" / "clouds" / "front.pcd").string() +
+                            " --base-frame body --config " + path("pipeline.yaml") + " --out " + path("reg"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_extrinsics_yaml((dir / "reg" / "extrinsics_est.yaml").string()).base_frame, "body");
+  std::string root;
+  EXPECT_EQ(granary::testing::urdf_tree_problem(slurp(dir / "reg" / "extrinsics_est.urdf"), &root), "");
+  EXPECT_EQ(root, "body");
+  EXPECT_NE(slurp(dir / "reg" / "extrinsics_est_static_tf.txt").find("--frame-id body --child-frame-id top"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -113,6 +113,9 @@ TEST(ExperimentYamlTest, SensorsAreChecked) {
   EXPECT_NE(
       error_of("sensors:\n  - {name: a, model: vlp16}\n  - {name: a, model: vlp16}\n").find("unique sensor names"),
       std::string::npos);
+  EXPECT_NE(error_of("sensors:\n  - {name: base_link, model: vlp16}\n  - {name: a, model: vlp16}\n")
+                .find("sensors[0].name: expected a name other than the base frame 'base_link'"),
+            std::string::npos);
   EXPECT_NE(
       error_of("pipeline:\n  reference: side\n")
           .find("pipeline.reference: expected auto, by-density or one of the sensors (top, front, rear), got 'side'"),

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,14 +38,18 @@ struct CloudRegistrationOutcome {
   const registration::SensorCloud& sensor(const std::string& name) const;
 };
 
-// Without `initial`, exactly two clouds, both starting at identity (the first one's frame is the
-// base). Throws ConfigError for input that names no cloud, a sensor missing from the extrinsics,
-// a duplicate name; PipelineError for clouds that cannot be registered. With a moving `motion`,
-// every scan is first deskewed into its sensor's frame at its start (the clouds need per-point
-// time, load_timed_scan), through its initial extrinsic.
-CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds,
-                                         const std::optional<Extrinsics>& initial, const std::string& initial_source,
-                                         const PipelineConfig& config,
+// The start of a pair registered without coarse extrinsics: both clouds at identity in
+// `base_frame`. ConfigError (naming --init) for any number of clouds but two.
+Extrinsics identity_start(const std::vector<CloudInput>& clouds, const std::string& base_frame);
+
+// `initial` holds every cloud's coarse T_base_sensor (`initial_source` names where it came from,
+// for errors). Throws ConfigError for input that names no cloud, a sensor missing from the
+// extrinsics, a duplicate name or a cloud named like the base frame; PipelineError for clouds
+// that cannot be registered. With a moving `motion`, every scan is first deskewed into its
+// sensor's frame at its start (the clouds need per-point time, load_timed_scan), through its
+// initial extrinsic.
+CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, const Extrinsics& initial,
+                                         const std::string& initial_source, const PipelineConfig& config,
                                          const metrics::PointToPlaneSettings& evaluation = {},
                                          const core::BaseMotion& motion = {});
 
@@ -55,8 +58,8 @@ nlohmann::json cloud_report_json(const CloudRegistrationOutcome& outcome);
 // Methods as rows, per pair: point-to-plane error, time, inlier RMSE and inlier ratio.
 std::string cloud_table(const CloudRegistrationOutcome& outcome);
 
-// Writes report.json, report.md (the truth-free metrics), extrinsics_est.yaml (+ .urdf joints
-// and tf2 commands) and merged.ply (every cloud in the base frame by the primary method's
+// Writes report.json, report.md (the truth-free metrics), top_view.png, extrinsics_est.yaml
+// (+ the .urdf robot and tf2 commands) and merged.ply (every cloud in the base frame by the primary method's
 // estimate, coloured per sensor) into `dir`.
 void write_cloud_outputs(const CloudRegistrationOutcome& outcome, const std::string& dir);
 

@@ -13,6 +13,7 @@ namespace granary::experiment {
 // report.json / report.md of an evaluation (docs/report.md#granary-evaluate).
 nlohmann::json cloud_evaluation_json(const metrics::CloudEvaluation& evaluation,
                                      const metrics::CloudEvaluationSettings& settings);
-std::string cloud_evaluation_markdown(const metrics::CloudEvaluation& evaluation, const std::string& extrinsics_file);
+std::string cloud_evaluation_markdown(const metrics::CloudEvaluation& evaluation, const std::string& extrinsics_file,
+                                      const std::string& title);
 
 }  // namespace granary::experiment

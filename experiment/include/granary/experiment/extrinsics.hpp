@@ -1,5 +1,5 @@
 // Extrinsics as a user pastes them into a robot: a YAML file of T_base_sensor per sensor (xyz,
-// quaternion, roll/pitch/yaw, parent and child frame), URDF joints and tf2 static publishers.
+// quaternion, roll/pitch/yaw, parent and child frame), a URDF robot and tf2 static publishers.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -13,8 +13,11 @@ struct NamedExtrinsic {
   Eigen::Isometry3d T_base_sensor = Eigen::Isometry3d::Identity();
 };
 
+// The robot's frame when nothing names it: the ROS REP 105 name.
+inline const std::string kDefaultBaseFrame = "base_link";
+
 struct Extrinsics {
-  std::string base_frame = "base_link";
+  std::string base_frame = kDefaultBaseFrame;
   std::vector<NamedExtrinsic> sensors;
 
   const NamedExtrinsic* find(const std::string& sensor) const;
@@ -30,10 +33,12 @@ void write_extrinsics_yaml(const std::string& path, const Extrinsics& extrinsics
 Extrinsics read_extrinsics_yaml(const std::string& path);
 Extrinsics parse_extrinsics_yaml(const std::string& yaml_text, const std::string& source_name);
 
-// One <joint type="fixed"> per sensor, for a robot's URDF.
-std::string urdf_joints(const Extrinsics& extrinsics);
+// A complete URDF document: a <robot> with a link for the base frame and one per sensor, and a
+// fixed joint from the base to each sensor. Numbers round-trip exactly.
+std::string urdf_robot(const Extrinsics& extrinsics, const std::string& robot_name = "granary_extrinsics");
 
-// One `ros2 run tf2_ros static_transform_publisher` command per sensor (ROS 2 Humble+ flags).
+// One `static_transform_publisher` command per sensor, first in the ROS 2 (Humble and later)
+// flag form, then in the ROS 1 positional form, each block under a `#` comment line.
 std::string static_transform_commands(const Extrinsics& extrinsics);
 
 }  // namespace granary::experiment
