@@ -5,6 +5,8 @@ add_library(granary_core
   src/motion.cpp
   src/file_name.cpp
   src/cloud_file.cpp
+  src/pcd_header_check.cpp
+  src/ply_header_check.cpp
   src/png_image.cpp
   src/yaml_text.cpp)
 target_include_directories(granary_core PUBLIC include)

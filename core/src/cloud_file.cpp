@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "granary/core/cloud_header_check.hpp"
 #include "granary/core/config_error.hpp"
 #include "granary/core/file_name.hpp"
 
@@ -20,38 +21,6 @@ namespace granary::core {
 namespace {
 
 namespace fs = std::filesystem;
-
-// PCL's readers trust the header (a garbage .pcd can crash PCDReader), so check it first: a PCD
-// header names FIELDS including x, y, z and ends with a DATA line; a PLY file starts with "ply".
-void check_header(const std::string& path, const std::string& ext) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (ext == ".ply") {
-    std::getline(in, line);
-    if (line.rfind("ply", 0) != 0) throw ConfigError(path, 1, "", "expected a PLY file (first line 'ply')");
-    return;
-  }
-  bool xyz = false;
-  for (int n = 1; n <= 64 && std::getline(in, line); ++n) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream words(line);
-    std::string key;
-    words >> key;
-    if (key == "FIELDS") {
-      std::string f;
-      int found = 0;
-      while (words >> f) found += (f == "x" || f == "y" || f == "z");
-      xyz = found == 3;
-    } else if (key == "DATA") {
-      if (!xyz) throw ConfigError(path, n, "FIELDS", "expected fields x, y and z");
-      return;
-    } else if (key != "VERSION" && key != "SIZE" && key != "TYPE" && key != "COUNT" && key != "WIDTH" &&
-               key != "HEIGHT" && key != "VIEWPOINT" && key != "POINTS") {
-      throw ConfigError(path, n, "", "expected a PCD header line, got '" + line.substr(0, 40) + "'");
-    }
-  }
-  throw ConfigError(path, 0, "", "expected a PCD header ending with a DATA line");
-}
 
 // One field of one point of a PCLPointCloud2 row, as a double.
 double field_value(const std::uint8_t* row, const pcl::PCLPointField& f) {
@@ -88,30 +57,67 @@ pcl::PCLPointCloud2 read_cloud_file(const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext != ".pcd" && ext != ".ply")
     throw ConfigError(path, 0, "", "expected a .pcd or .ply cloud, got '" + ext + "'");
-  check_header(path, ext);
+  const std::uint64_t declared = ext == ".pcd" ? check_pcd_header(path) : check_ply_header(path);
   pcl::PCLPointCloud2 raw;
   const int status = ext == ".pcd" ? pcl::PCDReader().read(path, raw) : pcl::PLYReader().read(path, raw);
   if (status < 0) throw ConfigError(path, 0, "", "cannot read the cloud (malformed " + ext.substr(1) + " file?)");
+  const std::uint64_t read = static_cast<std::uint64_t>(raw.width) * raw.height;
+  if (read != declared || raw.data.size() < read * raw.point_step) {
+    throw ConfigError(path, 0, "",
+                      "declares " + std::to_string(declared) + " points, the data holds " + std::to_string(read));
+  }
   return raw;
+}
+
+struct XyzFields {
+  const pcl::PCLPointField* x = nullptr;
+  const pcl::PCLPointField* y = nullptr;
+  const pcl::PCLPointField* z = nullptr;
+};
+
+XyzFields xyz_fields(const pcl::PCLPointCloud2& raw, const std::string& path) {
+  XyzFields f;
+  for (const auto& field : raw.fields) {
+    if (field.name == "x") f.x = &field;
+    if (field.name == "y") f.y = &field;
+    if (field.name == "z") f.z = &field;
+  }
+  if (!f.x || !f.y || !f.z) throw ConfigError(path, 0, "", "expected fields x, y and z");
+  return f;
+}
+
+// Point i's coordinates; false when one is not finite. A finite coordinate beyond the bound is
+// an error: PCL's kd-tree aborts on such values, and no scene is that large.
+bool read_xyz(const pcl::PCLPointCloud2& raw, const XyzFields& f, std::size_t i, const std::string& path, float& x,
+              float& y, float& z) {
+  const std::uint8_t* row = raw.data.data() + i * raw.point_step;
+  const double v[3] = {field_value(row, *f.x), field_value(row, *f.y), field_value(row, *f.z)};
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(v[k])) return false;
+    if (std::abs(v[k]) > kMaxCoordinateM) {
+      std::ostringstream what;
+      what << "expected coordinates within " << kMaxCoordinateM << " m, got "
+           << "xyz"[k] << " = " << v[k];
+      throw ConfigError(path, 0, "point " + std::to_string(i), what.str());
+    }
+  }
+  x = static_cast<float>(v[0]);
+  y = static_cast<float>(v[1]);
+  z = static_cast<float>(v[2]);
+  return true;
 }
 
 }  // namespace
 
 Scan load_timed_scan(const std::string& path) {
   const pcl::PCLPointCloud2 raw = read_cloud_file(path);
-  const pcl::PCLPointField* x = nullptr;
-  const pcl::PCLPointField* y = nullptr;
-  const pcl::PCLPointField* z = nullptr;
+  const XyzFields xyz = xyz_fields(raw, path);
   const pcl::PCLPointField* time = nullptr;
   double time_scale = 1.0;
   for (const auto& f : raw.fields) {
-    if (f.name == "x") x = &f;
-    if (f.name == "y") y = &f;
-    if (f.name == "z") z = &f;
     if (f.name == "time") time = &f, time_scale = 1.0;
     if (f.name == "t" && time == nullptr) time = &f, time_scale = 1e-9;
   }
-  if (!x || !y || !z) throw ConfigError(path, 0, "", "expected fields x, y and z");
   if (!time) {
     throw ConfigError(path, 0, "", "expected a per-point time field to deskew ('time' in s or 't' in ns)");
   }
@@ -119,25 +125,26 @@ Scan load_timed_scan(const std::string& path) {
   const std::size_t n = static_cast<std::size_t>(raw.width) * raw.height;
   scan.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t* row = raw.data.data() + i * raw.point_step;
     LidarPoint p;
-    p.x = static_cast<float>(field_value(row, *x));
-    p.y = static_cast<float>(field_value(row, *y));
-    p.z = static_cast<float>(field_value(row, *z));
-    p.time = static_cast<float>(time_scale * field_value(row, *time));
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.time)) scan.push_back(p);
+    if (!read_xyz(raw, xyz, i, path, p.x, p.y, p.z)) continue;
+    p.time = static_cast<float>(time_scale * field_value(raw.data.data() + i * raw.point_step, *time));
+    if (std::isfinite(p.time)) scan.push_back(p);
   }
   if (scan.empty()) throw ConfigError(path, 0, "", "expected points with finite x, y, z and time; the cloud has none");
   return scan;
 }
 
 Cloud::Ptr load_cloud(const std::string& path) {
-  Cloud raw;
-  pcl::fromPCLPointCloud2(read_cloud_file(path), raw);
+  // Not pcl::fromPCLPointCloud2: it leaves a field zero when the file's type differs from the
+  // point type's (double x, y, z as Open3D writes them), where this converts.
+  const pcl::PCLPointCloud2 raw = read_cloud_file(path);
+  const XyzFields xyz = xyz_fields(raw, path);
+  const std::size_t n = static_cast<std::size_t>(raw.width) * raw.height;
   auto cloud = pcl::make_shared<Cloud>();
-  cloud->reserve(raw.size());
-  for (const auto& p : raw) {
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) cloud->push_back(p);
+  cloud->reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Point p;
+    if (read_xyz(raw, xyz, i, path, p.x, p.y, p.z)) cloud->push_back(p);
   }
   if (cloud->empty()) throw ConfigError(path, 0, "", "expected points with finite x, y, z; the cloud has none");
   return cloud;

@@ -4,6 +4,8 @@
 
 #include "granary/scenes/mesh_file.hpp"
 
+#include "granary/core/cloud_header_check.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/core/file_name.hpp"
 #include "mesh_labels.hpp"
 #include "mesh_points.hpp"
@@ -34,6 +36,14 @@ std::string checked_extension(const MeshFileOptions& options) {
   if (fs::file_size(path) == 0) throw SceneFileError(path, "the mesh file is empty");
   if (!(options.unit_scale_m > 0.0) || !std::isfinite(options.unit_scale_m)) {
     throw SceneFileError(path, "expected a positive unit scale");
+  }
+  if (ext == ".ply") {  // OpenMesh loops for ever on a header without end_header, and trusts counts
+    try {
+      core::check_ply_header(path);
+    } catch (const core::ConfigError& e) {
+      const std::string where = e.line > 0 ? "line " + std::to_string(e.line) + ": " : "";
+      throw SceneFileError(path, where + (e.field.empty() ? "" : e.field + ": ") + e.message);
+    }
   }
   return ext;
 }

@@ -40,12 +40,26 @@ TEST_F(MeshReaderTest, EmptyMalformedAndMissingFilesNameTheFile) {
   const std::string no_faces = write("verts.obj", "v 0 0 0\nv 1 0 0\n");
   EXPECT_EQ(error_of(no_faces), no_faces + ": the mesh has no faces");
   const std::string garbage = write("junk.ply", "this is not a ply file\n");
-  EXPECT_EQ(error_of(garbage).rfind(garbage + ": cannot read the mesh", 0), 0u) << error_of(garbage);
+  EXPECT_EQ(error_of(garbage), garbage + ": line 1: expected a PLY file (first line 'ply')");
   const std::string all_nan = write("nan.off", "OFF\n3 1 0\nnan 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   EXPECT_EQ(error_of(all_nan).rfind(all_nan + ": no usable faces", 0), 0u) << error_of(all_nan);
   EXPECT_EQ(error_of((dir / "none.stl").string()), (dir / "none.stl").string() + ": cannot open the mesh file");
   EXPECT_NE(error_of((dir / "x.dae").string()).find("expected a mesh file ending in .obj, .ply, .stl or .off"),
             std::string::npos);
+}
+
+TEST_F(MeshReaderTest, APlyHeaderIsCheckedBeforeOpenMeshReadsIt) {
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n";
+  const std::string no_end = write("no_end.ply", head + "property float z\nelement face 1\n");
+  EXPECT_EQ(error_of(no_end), no_end + ": expected a PLY header ending with end_header");
+  const std::string huge = write("huge.ply",
+                                 "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\n"
+                                 "property float y\nproperty float z\nend_header\n");
+  EXPECT_EQ(error_of(huge), huge + ": element vertex: expected at most 50000000, got 1000000000");
+  const std::string ok = write("tri.ply", head +
+                                              "property float z\nelement face 1\nproperty list uchar int "
+                                              "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(load_mesh_file(file(ok)).scene.num_faces(), 1u);
 }
 
 }  // namespace
