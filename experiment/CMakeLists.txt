@@ -3,6 +3,7 @@ add_library(granary_experiment
   src/pipeline_yaml.cpp
   src/extrinsics.cpp
   src/experiment_runner.cpp
+  src/evaluation_set.cpp
   src/cloud_registration.cpp
   src/cloud_registration_report.cpp
   src/cloud_report.cpp

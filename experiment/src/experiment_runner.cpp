@@ -184,8 +184,10 @@ ResultRow score_result(const ExperimentOutcome& out, const registration::PairReg
   const SimulatedSensor& reference = out.sensor(reg.reference);
   row.reference_error =
       metrics::pose_error(reference.mount.T_base_sensor.inverse() * source.mount.T_base_sensor, reg.T_reference_source);
-  row.point_to_plane = metrics::pair_point_to_plane_error(detail::prepared_pair(out.star, reg),
-                                                          reg.T_target_base_source_base, out.config.point_to_plane);
+  if (out.evaluation.point_to_plane) {
+    row.point_to_plane = metrics::pair_point_to_plane_error(detail::prepared_pair(out.star, reg),
+                                                            reg.T_target_base_source_base, out.config.point_to_plane);
+  }
   return row;
 }
 
@@ -225,6 +227,18 @@ void score_planes(const ExperimentOutcome& out, const scenes::Scene& scene, cons
   e.planes_ransac = metrics::planar_consistency_ransac(src.cloud, tgt.cloud, config.planar_consistency, tgt.labels);
 }
 
+// The pair's Cramer-Rao bound, and a warning for each direction it cannot observe.
+void score_bound(ExperimentOutcome& out, const scenes::Scene& scene, const registration::PreparedPair& pair,
+                 PairEvaluation& e) {
+  const SimulatedSensor& source = out.sensor(pair.source);
+  e.bound = metrics::accuracy_bound(bound_samples(source, scene, out.config.T_world_base, pair.source_kept),
+                                    out.config.accuracy_bound);
+  for (const auto& w : e.bound.weak_directions) out.warnings.push_back(e.source + " -> " + e.target + ": " + w.message);
+  if (!e.bound.valid && e.bound.weak_directions.empty()) {
+    out.warnings.push_back(e.source + " -> " + e.target + ": no accuracy bound: " + e.bound.reason);
+  }
+}
+
 // One pair's truth-based evaluation: its accuracy bound and its planar consistency.
 PairEvaluation score_pair(ExperimentOutcome& out, const scenes::Scene& scene, const registration::PreparedPair& pair) {
   const ExperimentConfig& config = out.config;
@@ -234,12 +248,8 @@ PairEvaluation score_pair(ExperimentOutcome& out, const scenes::Scene& scene, co
   e.source = pair.source;
   e.target = pair.target;
   e.pair_kind = pair_kind(source.mount.model.density, target.mount.model.density);
-  e.bound = metrics::accuracy_bound(bound_samples(source, scene, config.T_world_base, pair.source_kept),
-                                    config.accuracy_bound);
-  for (const auto& w : e.bound.weak_directions) out.warnings.push_back(e.source + " -> " + e.target + ": " + w.message);
-  if (!e.bound.valid && e.bound.weak_directions.empty()) {
-    out.warnings.push_back(e.source + " -> " + e.target + ": no accuracy bound: " + e.bound.reason);
-  }
+  if (out.evaluation.accuracy_bound) score_bound(out, scene, pair, e);
+  if (!out.evaluation.planar_consistency) return e;
   const ResultRow* primary = nullptr;
   for (const auto& r : out.rows) {
     if (r.registration.source == pair.source && r.registration.method == config.primary_method) primary = &r;
@@ -297,9 +307,10 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-ExperimentOutcome run_experiment(const ExperimentConfig& config) {
+ExperimentOutcome run_experiment(const ExperimentConfig& config, const EvaluationSet& evaluation) {
   ExperimentOutcome out;
   out.config = config;
+  out.evaluation = evaluation;
   const auto start = std::chrono::steady_clock::now();
   const scenes::Scene scene = scenes::build_scene(config.scene, &out.scene_warnings);
   simulate(config, scene, out);
@@ -309,8 +320,10 @@ ExperimentOutcome run_experiment(const ExperimentConfig& config) {
   for (const auto& reg : out.star.registrations) out.rows.push_back(score_result(out, reg));
 
   const auto eval_start = std::chrono::steady_clock::now();
-  for (const auto& pair : out.star.pairs) out.pairs.push_back(score_pair(out, scene, pair));
-  out.maps = score_maps(out);
+  if (evaluation.accuracy_bound || evaluation.planar_consistency) {
+    for (const auto& pair : out.star.pairs) out.pairs.push_back(score_pair(out, scene, pair));
+  }
+  if (evaluation.map_quality) out.maps = score_maps(out);
   out.evaluation_ms = ms_since(eval_start);
   return out;
 }

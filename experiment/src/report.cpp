@@ -130,28 +130,33 @@ void add_topology_json(const registration::StarResult& star, nlohmann::json& j) 
 namespace {
 
 // Each pair's accuracy bound and planar consistency.
+// A metric that was not computed has no section at all: absent, never zero.
 void add_pairs_json(const ExperimentOutcome& o, nlohmann::json& j) {
-  j["accuracy_bound"] = nlohmann::json::array();
-  j["planar_consistency"] = nlohmann::json::array();
+  const bool bound = o.evaluation.accuracy_bound;
+  const bool planes = o.evaluation.planar_consistency;
+  if (bound) j["accuracy_bound"] = nlohmann::json::array();
+  if (planes) j["planar_consistency"] = nlohmann::json::array();
   for (const auto& p : o.pairs) {
     nlohmann::json b = accuracy_bound_json(p.bound);
     b["sensor"] = p.source;
     b["target"] = p.target;
     b["pair_kind"] = p.pair_kind;
     b["frame"] = p.source;
-    j["accuracy_bound"].push_back(b);
-    j["planar_consistency"].push_back({{"sensor", p.source},
-                                       {"target", p.target},
-                                       {"pair_kind", p.pair_kind},
-                                       {"method", registration::to_string(o.config.primary_method)},
-                                       {"frame", p.target},
-                                       {"truth_planes", planes_json(p.planes_truth)},
-                                       {"ransac_planes", planes_json(p.planes_ransac)}});
+    if (bound) j["accuracy_bound"].push_back(b);
+    if (planes)
+      j["planar_consistency"].push_back({{"sensor", p.source},
+                                         {"target", p.target},
+                                         {"pair_kind", p.pair_kind},
+                                         {"method", registration::to_string(o.config.primary_method)},
+                                         {"frame", p.target},
+                                         {"truth_planes", planes_json(p.planes_truth)},
+                                         {"ransac_planes", planes_json(p.planes_ransac)}});
   }
 }
 
 // Map quality under each set of extrinsics.
 void add_maps_json(const ExperimentOutcome& o, nlohmann::json& j) {
+  if (!o.evaluation.map_quality) return;
   j["map_quality"] = map_quality_settings_json(o.config.map_quality);
   j["map_quality"]["maps"] = nlohmann::json::array();
   for (const auto& m : o.maps) {
@@ -203,9 +208,10 @@ nlohmann::json result_json(const ExperimentOutcome& o, const ResultRow& row) {
       {"T_target_source_est", pose_json(reg.T_target_source)},
       {"T_target_source_gt", pose_json(row.T_target_source_gt)},
       {"T_base_sensor_est", pose_json(reg.T_base_source)},
-      {"bound_ratio", bound != nullptr ? bound_ratio_json(row.error, *bound) : nlohmann::json()},
   };
-  detail::put_point_to_plane(r, row.point_to_plane);
+  if (o.evaluation.accuracy_bound)
+    r["bound_ratio"] = bound != nullptr ? bound_ratio_json(row.error, *bound) : nlohmann::json();
+  if (o.evaluation.point_to_plane) detail::put_point_to_plane(r, row.point_to_plane);
   if (reg.target != reg.reference) {  // registered through an intermediate: also against the reference
     r["reference_rotation_error_deg"] = number_or_null(row.reference_error.rotation_deg());
     r["reference_translation_error_m"] = number_or_null(row.reference_error.translation_m);

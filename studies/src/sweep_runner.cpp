@@ -97,6 +97,7 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const std::string& dir, const S
   store.set_meta("cells", cells.dump());
   nlohmann::json fields = spec.swept_fields;
   store.set_meta("swept_fields", fields.dump());
+  store.set_meta("evaluation", nlohmann::json(spec.evaluation.names()).dump());
 
   const std::set<std::string> done = store.trial_keys();
   std::vector<const SweepTrial*> pending;
@@ -123,7 +124,7 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const std::string& dir, const S
           nlohmann::json report;
           const auto start = std::chrono::steady_clock::now();
           try {
-            report = experiment::report_json(experiment::run_experiment(t.config));
+            report = experiment::report_json(experiment::run_experiment(t.config, spec.evaluation));
             row.status = "ok";
           } catch (const std::exception& e) {  // bad geometry for this cell: a result, not the end of the sweep
             row.status = "error";

@@ -198,6 +198,24 @@ void read_random(core::MapReader& r, SweepSpec& spec) {
   }
 }
 
+// `evaluation: [pose, point_to_plane, ...]`: the metrics the spec's outputs need.
+experiment::EvaluationSet read_evaluation(core::MapReader& r) {
+  if (!r.has("evaluation")) return {};
+  const YAML::Node list = r.node("evaluation");
+  std::string expected = "expected a list of metrics out of";
+  for (const auto& n : experiment::evaluation_names()) expected += " " + n;
+  if (!list.IsSequence()) r.fail("evaluation", expected);
+  std::vector<std::string> names;
+  for (const auto& n : list) {
+    if (!n.IsScalar()) r.fail("evaluation", expected);
+    names.push_back(n.as<std::string>());
+  }
+  std::string problem;
+  const auto set = experiment::evaluation_set_of(names, problem);
+  if (!set) r.fail("evaluation", expected + "; " + problem);
+  return *set;
+}
+
 // The cells: a grid, a random sample, or the base experiment alone.
 void read_cells(core::MapReader& r, SweepSpec& spec) {
   const bool grid = r.has("grid");
@@ -256,6 +274,9 @@ std::string SweepSpec::fingerprint() const {
   std::string text = base_yaml;
   for (const auto& c : cells) text += "\n" + c.label();
   for (auto s : seeds) text += " " + std::to_string(s);
+  if (!evaluation.full()) {  // a partial evaluation stores other rows: not resumable into a full one
+    for (const auto& m : evaluation.names()) text += " " + m;
+  }
   return std::to_string(core::stream_id(text));
 }
 
@@ -270,6 +291,7 @@ SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& sour
     spec.base_yaml = with_overrides(r, experiment_text);
     spec.seeds = read_seeds(r);
     read_cells(r, spec);
+    spec.evaluation = read_evaluation(r);
     r.reject_unknown();
   } catch (const YAML::Exception& e) {
     throw core::ConfigError(source, line_of(e), "", "unexpected YAML structure: " + e.msg);

@@ -34,6 +34,14 @@ std::string params_text(const std::string& params) {
   return out;
 }
 
+// "Metrics computed: pose, point_to_plane\n\n"; nothing for a store that predates the record.
+std::string evaluation_line(const SweepSummary& s) {
+  if (s.evaluation.empty()) return "";
+  std::string out = "Metrics computed:";
+  for (std::size_t i = 0; i < s.evaluation.size(); ++i) out += (i ? ", " : " ") + s.evaluation[i];
+  return out + "\n\n";
+}
+
 }  // namespace
 
 double quantile(std::vector<double> v, double p) {
@@ -57,6 +65,7 @@ SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& suc
   s.trials_total = total.empty() ? 0 : std::stoul(total);
   const auto fields = nlohmann::json::parse(store.meta("swept_fields").empty() ? "[]" : store.meta("swept_fields"));
   for (const auto& f : fields) s.swept_fields.push_back(f.get<std::string>());
+  if (!store.meta("evaluation").empty()) s.evaluation = nlohmann::json::parse(store.meta("evaluation"));
   const auto trials = store.trials();
   s.trials_finished = trials.size();
   for (const auto& t : trials) s.trials_failed += t.status != "ok";
@@ -106,7 +115,7 @@ std::string summary_table(const SweepSummary& s) {
   out << "granary: sweep '" << s.name << "': " << s.trials_finished << " of " << s.trials_total << " trials finished";
   if (s.partial()) out << " (partial: resume with granary sweep SPEC --out DIR --resume)";
   if (s.trials_failed) out << ", " << s.trials_failed << " ended with an error";
-  out << "\n\n";
+  out << "\n\n" << evaluation_line(s);
   char line[512];
   std::snprintf(line, sizeof line, "%-4s %-32s %-7s %-12s %5s %9s %9s %9s %9s %9s %7s %9s\n", "cell", "params",
                 "sensor", "method", "n", "rot med", "rot p90", "rot max", "trans med", "trans p90", "success",
@@ -150,7 +159,7 @@ std::string summary_markdown(const SweepSummary& s, const std::vector<std::strin
   std::ostringstream out;
   out << "# Sweep " << s.name << "\n\n" << s.trials_finished << " of " << s.trials_total << " trials finished";
   if (s.partial()) out << " (partial)";
-  out << ". Success: converged, rotation error < 1 deg and translation error < 5 cm.\n\n";
+  out << ". Success: converged, rotation error < 1 deg and translation error < 5 cm.\n\n" << evaluation_line(s);
   for (const auto& img : images) out << "![" << img << "](" << img << ")\n\n";
   out << "| cell | params | sensor | method | n | rot median (deg) | rot p90 | trans median (m) | trans p90 | success "
          "| time (ms) |\n";

@@ -8,6 +8,7 @@
 #include "../config_error_of.hpp"
 #include "granary/studies/results_store.hpp"
 #include "granary/studies/sweep.hpp"
+#include "granary/studies/sweep_summary.hpp"
 #include "hand_filled_store.hpp"
 
 namespace granary::studies {
@@ -104,6 +105,36 @@ TEST(SweepRunnerTest, BadOptionsAreRejectedBeforeAnythingIsWritten) {
   EXPECT_EQ(testing::config_error_of([&] { run_sweep(spec, scratch.dir(), bad_shard); }),
             "--shard: expected I/N with 1 <= I <= N");
   EXPECT_FALSE(std::filesystem::exists(scratch.store()));
+}
+
+// A pose-only study stores the same pose errors as the full one and no point-to-plane error
+// (NULL, not zero), and its store and summary say what it computed.
+TEST(SweepRunnerTest, APoseOnlyStudyStoresItsPoseErrorsAndNoMore) {
+  testing::ScratchDir full_dir("granary_studies_full");
+  testing::ScratchDir lean_dir("granary_studies_lean");
+  const std::string one_trial = "name: one\noverrides:\n  pipeline: {methods: [gicp]}\n";
+  run_sweep(parse_sweep_spec(one_trial, "one.yaml", "."), full_dir.dir(), quiet());
+  run_sweep(parse_sweep_spec(one_trial + "evaluation: [pose]\n", "one.yaml", "."), lean_dir.dir(), quiet());
+  const ResultsStore full(full_dir.store(), false);
+  const ResultsStore lean(lean_dir.store(), false);
+  EXPECT_EQ(nlohmann::json::parse(full.meta("evaluation")),
+            (nlohmann::json{"pose", "point_to_plane", "accuracy_bound", "planar_consistency", "map_quality"}));
+  EXPECT_EQ(nlohmann::json::parse(lean.meta("evaluation")), nlohmann::json{"pose"});
+  const std::vector<StoredResult> a = full.results();
+  const std::vector<StoredResult> b = lean.results();
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 2u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].rotation_error_deg, b[i].rotation_error_deg);
+    EXPECT_EQ(a[i].translation_error_m, b[i].translation_error_m);
+    EXPECT_EQ(a[i].converged, b[i].converged);
+    EXPECT_TRUE(std::isfinite(a[i].point_to_plane_error_m));
+    EXPECT_TRUE(std::isnan(b[i].point_to_plane_error_m));
+  }
+  const SweepSummary summary = summarize_sweep(lean_dir.dir());
+  EXPECT_EQ(summary.evaluation, std::vector<std::string>{"pose"});
+  EXPECT_NE(summary_table(summary).find("Metrics computed: pose\n"), std::string::npos);
+  EXPECT_TRUE(std::isnan(summary.rows.at(0).point_to_plane_median_m));
 }
 
 }  // namespace

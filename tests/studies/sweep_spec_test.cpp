@@ -216,5 +216,28 @@ TEST(SweepSpecTest, ASeedListedTwiceIsRejected) {
   EXPECT_EQ(error_of("seeds: [1, 2, 1]\n"), "spec.yaml:1: seeds: expected distinct seeds, got 1 twice");
 }
 
+// Without `evaluation:` a spec computes every metric, as before the field, and keeps its fingerprint.
+TEST(SweepSpecTest, EvaluationDefaultsToEveryMetricAndANarrowerOneIsAnotherStudy) {
+  const std::string base = "seeds: 2\ngrid: {pipeline.voxel_leaf_m: [0.1, 0.2]}\n";
+  EXPECT_TRUE(parsed(base).evaluation.full());
+  const std::string all = "evaluation: [pose, point_to_plane, accuracy_bound, planar_consistency, map_quality]\n";
+  EXPECT_TRUE(parsed(base + all).evaluation.full());
+  EXPECT_EQ(parsed(base + all).fingerprint(), parsed(base).fingerprint());
+  const SweepSpec lean = parsed(base + "evaluation: [pose, point_to_plane]\n");
+  EXPECT_EQ(lean.evaluation.names(), (std::vector<std::string>{"pose", "point_to_plane"}));
+  EXPECT_NE(lean.fingerprint(), parsed(base).fingerprint());
+}
+
+TEST(SweepSpecTest, AnEvaluationWithoutPoseOrWithAnUnknownMetricIsRejected) {
+  const std::string expected =
+      "spec.yaml:1: evaluation: expected a list of metrics out of pose point_to_plane accuracy_bound "
+      "planar_consistency map_quality";
+  EXPECT_EQ(error_of("evaluation: pose\n"), expected);
+  EXPECT_EQ(error_of("evaluation: [[pose]]\n"), expected);
+  EXPECT_EQ(error_of("evaluation: [point_to_plane]\n"),
+            expected + "; the list must hold 'pose' (every results row holds the pose errors)");
+  EXPECT_EQ(error_of("evaluation: [pose, bound]\n"), expected + "; unknown metric 'bound'");
+}
+
 }  // namespace
 }  // namespace granary::studies

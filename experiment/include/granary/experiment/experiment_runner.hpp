@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "granary/core/lidar_point.hpp"
+#include "granary/experiment/evaluation_set.hpp"
 #include "granary/experiment/experiment.hpp"
 #include "granary/metrics/accuracy_bound.hpp"
 #include "granary/metrics/map_quality.hpp"
@@ -55,11 +56,12 @@ struct MapEvaluation {
 
 struct ExperimentOutcome {
   ExperimentConfig config;
+  EvaluationSet evaluation;  // what was computed: the report holds only these metrics
   std::vector<SimulatedSensor> sensors;
   registration::StarResult star;
   std::vector<ResultRow> rows;
-  std::vector<PairEvaluation> pairs;  // star order
-  std::vector<MapEvaluation> maps;    // initial, each method, truth
+  std::vector<PairEvaluation> pairs;  // star order; empty without bound and planar consistency
+  std::vector<MapEvaluation> maps;    // initial, each method, truth; empty without map quality
   std::vector<std::string> warnings;  // e.g. "rear -> top: translation along x is unobservable ..."
   double simulation_ms = 0.0;
   double evaluation_ms = 0.0;               // planar consistency, map quality and the bound
@@ -75,7 +77,8 @@ std::string pair_kind(sim::Density a, sim::Density b);
 // the first stage of run_experiment, and all of `granary simulate`.
 std::vector<SimulatedSensor> simulate_sensors(const ExperimentConfig& config, const scenes::Scene& scene);
 
-ExperimentOutcome run_experiment(const ExperimentConfig& config);
+// Computes the pose errors and the metrics of `evaluation` (by default every one).
+ExperimentOutcome run_experiment(const ExperimentConfig& config, const EvaluationSet& evaluation = {});
 
 // The merged cloud of `outcome` in the reference's frame with each source moved by its
 // T_target_source under `extrinsics` ("initial", a method name, or "truth"), and for each point

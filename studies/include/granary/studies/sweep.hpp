@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "granary/experiment/evaluation_set.hpp"
 #include "granary/experiment/experiment.hpp"
 
 namespace granary::studies {
@@ -38,6 +39,9 @@ struct SweepSpec {
   std::string fingerprint() const;
 
   std::string base_yaml;  // the experiment with the spec's overrides applied
+  // `evaluation:`: the metrics each trial computes. Every one by default, so that a spec written
+  // before the field keeps its numbers, its summary columns and its fingerprint.
+  experiment::EvaluationSet evaluation;
 };
 
 // Throws ConfigError naming the spec file and the field. `experiment:` is "default" (the built-in

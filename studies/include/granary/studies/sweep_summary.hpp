@@ -33,6 +33,7 @@ struct SweepSummary {
   std::size_t trials_finished = 0;  // in the store
   std::size_t trials_failed = 0;    // stored with an error
   std::vector<std::string> swept_fields;
+  std::vector<std::string> evaluation;  // the metrics the trials computed; empty for an older store
   std::vector<CellSummary> rows;
   bool partial() const { return trials_finished < trials_total; }
 };
