@@ -3,6 +3,7 @@ add_executable(granary
   cmd_run.cpp
   cmd_register.cpp
   cmd_sweep.cpp
+  sweep_slurm.cpp
   cmd_check.cpp
   cmd_simulate.cpp
   cmd_evaluate.cpp

@@ -13,6 +13,7 @@
 #include "granary/studies/results_store.hpp"
 #include "granary/studies/sweep.hpp"
 #include "granary/studies/sweep_summary.hpp"
+#include "sweep_slurm.hpp"
 
 namespace granary::apps {
 namespace {
@@ -26,9 +27,11 @@ struct SweepArgs {
   std::string shard = "1/1";
   bool resume = false;
   bool quiet = false;
+  SlurmArgs slurm;
 };
 
 int run_sweep(const SweepArgs& a) {
+  if (a.slurm.slurm) return run_slurm_sweep(a.spec, a.out, a.jobs, a.slurm);
   studies::SweepOptions options;
   options.jobs = a.jobs;
   options.resume = a.resume;
@@ -105,6 +108,7 @@ Command add_sweep_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--resume", a->resume, "complete an interrupted sweep: run only the missing trials");
   cmd->add_flag("--quiet", a->quiet, "no progress bar");
+  add_slurm_options(*cmd, a->slurm);
   return {cmd, [a] { return run_sweep(*a); }};
 }
 

@@ -27,6 +27,7 @@ Command add_simulate_command(CLI::App& app);
 Command add_register_command(CLI::App& app);
 
 // `granary sweep SPEC.yaml --out DIR [--jobs N] [--shard I/N] [--resume] [--quiet]`,
+// `granary sweep SPEC.yaml --out DIR --slurm [--tasks N] ... [--submit]` (apps/sweep_slurm.hpp),
 // `granary merge DIR... --out DIR`, `granary summarize DIR`
 Command add_sweep_command(CLI::App& app);
 Command add_merge_command(CLI::App& app);

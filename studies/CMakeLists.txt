@@ -3,7 +3,8 @@ add_library(granary_studies
   src/sweep_runner.cpp
   src/results_store.cpp
   src/sweep_summary.cpp
-  src/regression_check.cpp)
+  src/regression_check.cpp
+  src/slurm_job.cpp)
 target_include_directories(granary_studies PUBLIC include)
 target_link_libraries(granary_studies PUBLIC granary_experiment granary_core
   nlohmann_json::nlohmann_json SQLite::SQLite3 TBB::tbb)

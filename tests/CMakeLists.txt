@@ -65,7 +65,8 @@ granary_test_binary(studies_tests granary_studies
   studies/sweep_runner_test.cpp
   studies/results_store_test.cpp
   studies/sweep_summary_test.cpp
-  studies/regression_check_test.cpp)
+  studies/regression_check_test.cpp
+  studies/slurm_job_test.cpp)
 granary_test_binary(apps_tests granary_studies
   apps/cli_test.cpp
   apps/cli_scene_test.cpp
