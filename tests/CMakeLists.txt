@@ -71,7 +71,8 @@ granary_test_binary(apps_tests granary_studies
   apps/cli_test.cpp
   apps/cli_scene_test.cpp
   apps/register_cli_test.cpp
-  apps/sweep_cli_test.cpp)
+  apps/sweep_cli_test.cpp
+  apps/sweep_slurm_cli_test.cpp)
 add_dependencies(apps_tests granary)
 
 # The layering (docs/conventions.md#layers): no #include or link reaches a layer above, and the
