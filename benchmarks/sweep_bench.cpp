@@ -1,8 +1,10 @@
 // Study throughput: trials per second of the voxel study (GICP, the voxel leaves of
-// experiments/sweeps/voxel.yaml from 0.1 m up, one seed) at 1 and 2 jobs.
+// experiments/sweeps/voxel.yaml from 0.1 m up, one seed) at 1 and 2 jobs, with every metric
+// (a spec without `evaluation:`) and with the pose errors only (`evaluation: [pose]`).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <string>
 
 #include "granary/studies/sweep.hpp"
 
@@ -11,10 +13,12 @@ namespace {
 using namespace granary;
 
 void BM_VoxelStudy(benchmark::State& state) {
-  const studies::SweepSpec spec = studies::parse_sweep_spec(
+  const bool pose_only = state.range(1) != 0;
+  const std::string text =
       "name: voxel-bench\nexperiment: default\noverrides:\n  pipeline: {methods: [gicp]}\nseeds: 1\n"
-      "grid:\n  pipeline.voxel_leaf_m: [0.1, 0.2, 0.3, 0.5]\n",
-      "<sweep_bench>", ".");
+      "grid:\n  pipeline.voxel_leaf_m: [0.1, 0.2, 0.3, 0.5]\n" +
+      std::string(pose_only ? "evaluation: [pose]\n" : "");
+  const studies::SweepSpec spec = studies::parse_sweep_spec(text, "<sweep_bench>", ".");
   const std::size_t trials = spec.trials().size();
   studies::SweepOptions options;
   options.jobs = static_cast<int>(state.range(0));
@@ -34,6 +38,11 @@ void BM_VoxelStudy(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_VoxelStudy)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_VoxelStudy)
+    ->ArgNames({"jobs", "pose_only"})
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 BENCHMARK_MAIN();
