@@ -40,8 +40,10 @@ int run_slurm_sweep(const std::string& spec_path, const std::string& out, int jo
   studies::SlurmSettings settings = a.settings;
   settings.jobs = jobs;
   // Absolute paths: the tasks start in whatever directory the cluster gives them.
+  fs::path out_dir = fs::absolute(out).lexically_normal();
+  if (!out_dir.has_filename()) out_dir = out_dir.parent_path();  // "study/"
   const studies::SlurmPaths paths{fs::canonical("/proc/self/exe").string(), fs::absolute(spec_path).string(),
-                                  fs::absolute(out).lexically_normal().string()};
+                                  out_dir.string()};
   const std::string submit =
       studies::write_slurm_scripts(studies::slurm_scripts(spec.name, paths, settings), paths.out);
   std::cout << "granary: wrote " << paths.out << "/slurm/array.sbatch (" << settings.tasks << " tasks, " << trials
