@@ -60,19 +60,22 @@ granary_test_binary(experiment_tests granary_experiment
   experiment/preset_experiment_test.cpp
   experiment/method_ordering_test.cpp
   experiment/motion_experiment_test.cpp
-  experiment/overlap_test.cpp)
+  experiment/overlap_test.cpp
+  experiment/evaluation_set_test.cpp)
 granary_test_binary(studies_tests granary_studies
   studies/sweep_spec_test.cpp
   studies/sweep_runner_test.cpp
   studies/results_store_test.cpp
   studies/sweep_summary_test.cpp
-  studies/regression_check_test.cpp)
+  studies/regression_check_test.cpp
+  studies/slurm_job_test.cpp)
 granary_test_binary(apps_tests granary_studies
   apps/cli_test.cpp
   apps/cli_scene_test.cpp
   apps/register_cli_test.cpp
   apps/sweep_cli_test.cpp
-  apps/duplicate_key_cli_test.cpp)
+  apps/duplicate_key_cli_test.cpp
+  apps/sweep_slurm_cli_test.cpp)
 add_dependencies(apps_tests granary)
 
 # The layering (docs/conventions.md#layers): no #include or link reaches a layer above, and the
