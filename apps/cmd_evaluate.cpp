@@ -3,7 +3,6 @@
 #include <pcl/console/print.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -12,6 +11,7 @@
 
 #include "cloud_argument.hpp"
 #include "command.hpp"
+#include "granary/core/atomic_file.hpp"
 #include "granary/core/cloud_file.hpp"
 #include "granary/core/config_error.hpp"
 #include "granary/experiment/cloud_registration.hpp"
@@ -69,11 +69,11 @@ int evaluate(const EvaluateOptions& o) {
     }
   }
 
+  core::require_writable_directory(o.out, "--out");
   const metrics::CloudEvaluationSettings settings;
   std::cerr << "granary: evaluating " << clouds.size() << " clouds against '" << reference << "'\n";
   const metrics::CloudEvaluation e =
       metrics::evaluate_clouds(clouds, est, reference, o.truth.empty() ? nullptr : &gt, settings);
-  fs::create_directories(o.out);
   nlohmann::json j = experiment::cloud_evaluation_json(e, settings);
   j["extrinsics_file"] = o.extrinsics;
   j["truth_file"] = o.truth;
@@ -83,15 +83,15 @@ int evaluate(const EvaluateOptions& o) {
                            {"file", o.clouds[i].substr(o.clouds[i].find('=') + 1)},
                            {"points", clouds[i].cloud->size()}});
   }
-  const auto write = [&](const std::string& name, const std::string& text) {
-    std::ofstream out(fs::path(o.out) / name);
-    out << text;
-    if (!out) throw std::runtime_error((fs::path(o.out) / name).string() + ": cannot write");
-  };
-  write("report.json", j.dump(2) + "\n");
+  // The completion marker goes first and comes back last: an evaluation that fails leaves none.
+  fs::remove(fs::path(o.out) / "report.json");
+  core::OutputFiles files(o.out);
   const std::string md = experiment::cloud_evaluation_markdown(e, o.extrinsics);
-  write("report.md", md);
-  experiment::write_top_view_png((fs::path(o.out) / "top_view.png").string(), *e.merged, e.merged_sensor_index);
+  core::write_file_atomically(files.path("report.md"), md);
+  experiment::write_top_view_png(files.path("top_view.png"), *e.merged, e.merged_sensor_index);
+  j["complete"] = true;
+  core::write_file_atomically(files.path("report.json"), j.dump(2) + "\n");
+  files.commit();
   std::cout << md << "\nwrote " << o.out << "/report.json, " << o.out << "/report.md, " << o.out << "/top_view.png\n";
   return kExitOk;
 }

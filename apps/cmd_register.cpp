@@ -8,6 +8,7 @@
 
 #include "cloud_argument.hpp"
 #include "command.hpp"
+#include "granary/core/atomic_file.hpp"
 #include "granary/core/config_error.hpp"
 #include "granary/core/motion.hpp"
 #include "granary/core/pose.hpp"
@@ -45,6 +46,7 @@ int run(const RegisterOptions& options) {
   if (!std::isfinite(options.yaw_rate_deg_s))
     throw core::ConfigError("--yaw-rate-deg-s", 0, "", "expected a finite number");
   motion.yaw_rate_radps = core::deg_to_rad(options.yaw_rate_deg_s);
+  core::require_writable_directory(options.out, "--out");
   const experiment::CloudRegistrationOutcome outcome =
       experiment::register_clouds(clouds, initial, options.init, config, {}, motion);
   experiment::write_cloud_outputs(outcome, options.out);

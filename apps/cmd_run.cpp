@@ -6,6 +6,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "granary/core/atomic_file.hpp"
 #include "granary/experiment/experiment.hpp"
 #include "granary/experiment/experiment_runner.hpp"
 #include "granary/experiment/report.hpp"
@@ -25,6 +26,7 @@ int run(const RunOptions& options) {
           ? experiment::parse_experiment(experiment::default_experiment_yaml(), "<built-in default>")
           : experiment::load_experiment(options.experiment);
   if (options.seed) config.seed = *options.seed;
+  core::require_writable_directory(options.out, "--out");
   std::cerr << "granary: running '" << config.name << "' (" << config.source << "), seed " << config.seed << "\n";
   const experiment::ExperimentOutcome outcome = experiment::run_experiment(config);
   for (const auto& w : outcome.scene_warnings) std::cerr << "granary: warning: " << w << "\n";

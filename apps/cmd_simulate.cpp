@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "granary/core/atomic_file.hpp"
 #include "granary/core/cloud_file.hpp"
 #include "granary/experiment/experiment.hpp"
 #include "granary/experiment/report.hpp"
@@ -30,6 +31,7 @@ int simulate(const SimulateOptions& options) {
   namespace fs = std::filesystem;
   experiment::ExperimentConfig config = experiment::load_experiment(options.experiment);
   if (options.seed) config.seed = *options.seed;
+  core::require_writable_directory(options.out, "--out");
   std::cerr << "granary: simulating '" << config.name << "' (" << config.source << "), seed " << config.seed << "\n";
 
   const auto start = std::chrono::steady_clock::now();
@@ -40,18 +42,20 @@ int simulate(const SimulateOptions& options) {
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   fs::create_directories(fs::path(options.out) / "clouds");
+  core::OutputFiles files(options.out);
   experiment::Extrinsics gt;
   experiment::Extrinsics init;
   for (const auto& s : sensors) {
-    core::write_scan_pcd((fs::path(options.out) / "clouds" / (s.mount.name + ".pcd")).string(), s.scan);
+    core::write_scan_pcd(files.path("clouds/" + s.mount.name + ".pcd"), s.scan);
     std::cout << s.mount.name << ": " << s.scan.size() << " points\n";
     gt.sensors.push_back({s.mount.name, s.mount.T_base_sensor});
     init.sensors.push_back({s.mount.name, s.T_base_sensor_init});
   }
-  experiment::write_extrinsics_yaml((fs::path(options.out) / "extrinsics_gt.yaml").string(), gt,
+  experiment::write_extrinsics_yaml(files.path("extrinsics_gt.yaml"), gt,
                                     "granary: true T_base_sensor of the simulated rig");
-  experiment::write_extrinsics_yaml((fs::path(options.out) / "extrinsics_init.yaml").string(), init,
+  experiment::write_extrinsics_yaml(files.path("extrinsics_init.yaml"), init,
                                     "granary: initial T_base_sensor (truth perturbed: the mechanical measurement)");
+  files.commit();
   std::cout << "simulated in " << ms << " ms; wrote " << options.out << "/clouds/*.pcd, " << options.out
             << "/extrinsics_{gt,init}.yaml\n";
   return kExitOk;

@@ -5,7 +5,8 @@ add_library(granary_core
   src/motion.cpp
   src/file_name.cpp
   src/cloud_file.cpp
-  src/png_image.cpp)
+  src/png_image.cpp
+  src/atomic_file.cpp)
 target_include_directories(granary_core PUBLIC include)
 target_include_directories(granary_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 find_package(PNG REQUIRED)

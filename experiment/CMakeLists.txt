@@ -8,7 +8,8 @@ add_library(granary_experiment
   src/cloud_report.cpp
   src/top_view.cpp
   src/report.cpp
-  src/report_markdown.cpp)
+  src/report_markdown.cpp
+  src/run_completeness.cpp)
 # The built-in default experiment is experiments/default.yaml itself, compiled in.
 granary_embed_text(src/default_experiment.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_experiment.cpp
                    GRANARY_DEFAULT_EXPERIMENT_YAML ${PROJECT_SOURCE_DIR}/experiments/default.yaml)

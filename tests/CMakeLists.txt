@@ -18,7 +18,8 @@ granary_test_binary(core_tests granary_core
   core/config_reader_test.cpp
   core/file_name_test.cpp
   core/png_image_test.cpp
-  core/cloud_file_test.cpp)
+  core/cloud_file_test.cpp
+  core/atomic_file_test.cpp)
 granary_test_binary(scenes_tests granary_scenes
   scenes/scene_test.cpp
   scenes/warehouse_test.cpp

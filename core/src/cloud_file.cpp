@@ -1,6 +1,8 @@
 #include "granary/core/cloud_file.hpp"
 
+#include <pcl/console/print.h>
 #include <pcl/conversions.h>
+#include <pcl/exceptions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
@@ -13,6 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "granary/core/atomic_file.hpp"
 #include "granary/core/config_error.hpp"
 #include "granary/core/file_name.hpp"
 
@@ -146,12 +149,21 @@ Cloud::Ptr load_cloud(const std::string& path) {
 void write_scan_pcd(const std::string& path, const Scan& scan) {
   if (scan.empty()) {
     // PCL refuses to write an empty cloud, but an empty scan is a result worth keeping.
-    std::ofstream out(path);
-    out << pcl::PCDWriter::generateHeader(scan, 0) << "DATA ascii\n";
-    if (!out) throw std::runtime_error(path + ": cannot write PCD");
+    write_file_atomically(path, pcl::PCDWriter::generateHeader(scan, 0) + "DATA ascii\n");
     return;
   }
-  if (pcl::io::savePCDFileBinary(path, scan) != 0) throw std::runtime_error(path + ": cannot write PCD");
+  write_file_atomically(path, [&](const std::string& temp) {
+    // PCL throws or returns an error, and prints its own lines; the one line is ours.
+    const pcl::console::VERBOSITY_LEVEL verbosity = pcl::console::getVerbosityLevel();
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    int rc = -1;
+    try {
+      rc = pcl::io::savePCDFileBinary(temp, scan);
+    } catch (const pcl::PCLException&) {
+    }
+    pcl::console::setVerbosityLevel(verbosity);
+    if (rc != 0) throw std::runtime_error(path + ": cannot write the PCD file (is the disk full?)");
+  });
 }
 
 Scan read_scan_pcd(const std::string& path) {

@@ -3,12 +3,18 @@
 #include <png.h>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 
+#include "granary/core/atomic_file.hpp"
+
 namespace granary::core {
 
-void write_png(const std::string& path, const RgbImage& image) {
+namespace {
+
+void write_png_file(const std::string& path, const RgbImage& image) {
   std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
   if (!file) throw std::runtime_error(path + ": cannot open the image file for writing");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -36,6 +42,28 @@ void write_png(const std::string& path, const RgbImage& image) {
     throw std::runtime_error(path + ": cannot write the image file");
   }
   png_destroy_write_struct(&png, &info);
+  if (std::fclose(file.release()) != 0) throw std::runtime_error(path + ": cannot write the image file");
+}
+
+}  // namespace
+
+void write_png(const std::string& path, const RgbImage& image) {
+  write_file_atomically(path, [&](const std::string& temp) {
+    try {
+      write_png_file(temp, image);
+    } catch (const std::runtime_error&) {  // its message names the temporary file
+      throw std::runtime_error(path + ": cannot write the image file");
+    }
+  });
+}
+
+bool is_whole_png(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  static const std::string kSignature = "\x89PNG\r\n\x1a\n";
+  static const std::string kEnd("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  return bytes.size() >= kSignature.size() + kEnd.size() && bytes.compare(0, kSignature.size(), kSignature) == 0 &&
+         bytes.compare(bytes.size() - kEnd.size(), kEnd.size(), kEnd) == 0;
 }
 
 }  // namespace granary::core

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "granary/core/atomic_file.hpp"
 #include "granary/core/pose.hpp"
 #include "granary/experiment/cloud_report.hpp"
 #include "granary/experiment/report.hpp"
@@ -100,16 +101,17 @@ std::string cloud_table(const CloudRegistrationOutcome& o) {
 
 void write_cloud_outputs(const CloudRegistrationOutcome& o, const std::string& dir) {
   fs::create_directories(dir);
-  const fs::path d(dir);
-  detail::write_text_file((d / "report.json").string(), cloud_report_json(o).dump(2) + "\n");
-  detail::write_text_file((d / "report.md").string(),
-                          cloud_evaluation_markdown(o.evaluation, (d / "extrinsics_est.yaml").string()));
-  write_extrinsics_yaml((d / "extrinsics_est.yaml").string(), o.estimated,
+  // The completion marker goes first and comes back last: a run that fails between leaves none.
+  fs::remove(fs::path(dir) / "report.json");
+  core::OutputFiles files(dir);
+  const std::string extrinsics_path = files.path("extrinsics_est.yaml");
+  core::write_file_atomically(files.path("report.md"), cloud_evaluation_markdown(o.evaluation, extrinsics_path));
+  write_extrinsics_yaml(extrinsics_path, o.estimated,
                         "granary register: estimated T_base_sensor by " +
                             registration::to_string(o.config.primary_method) + "; the reference '" +
                             o.star.reference.sensor + "' keeps its initial extrinsic");
-  detail::write_text_file((d / "extrinsics_est.urdf").string(), urdf_joints(o.estimated));
-  detail::write_text_file((d / "extrinsics_est_static_tf.txt").string(), static_transform_commands(o.estimated));
+  core::write_file_atomically(files.path("extrinsics_est.urdf"), urdf_joints(o.estimated));
+  core::write_file_atomically(files.path("extrinsics_est_static_tf.txt"), static_transform_commands(o.estimated));
   pcl::PointCloud<pcl::PointXYZRGB> merged;
   for (std::size_t i = 0; i < o.sensors.size(); ++i) {
     const auto& s = o.sensors[i];
@@ -125,9 +127,19 @@ void write_cloud_outputs(const CloudRegistrationOutcome& o, const std::string& d
       merged.push_back(q);
     }
   }
-  if (pcl::io::savePLYFileBinary((d / "merged.ply").string(), merged) < 0) {
-    throw std::runtime_error((d / "merged.ply").string() + ": cannot write");
-  }
+  const std::string ply_path = files.path("merged.ply");
+  core::write_file_atomically(ply_path, [&](const std::string& temp) {
+    int rc = -1;
+    try {
+      rc = pcl::io::savePLYFileBinary(temp, merged);
+    } catch (const std::exception&) {  // PCL's message names the temporary file
+    }
+    if (rc < 0) throw std::runtime_error(ply_path + ": cannot write (is the disk full?)");
+  });
+  nlohmann::json report = cloud_report_json(o);
+  report["complete"] = true;
+  core::write_file_atomically(files.path("report.json"), report.dump(2) + "\n");
+  files.commit();
 }
 
 }  // namespace granary::experiment

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "granary/core/atomic_file.hpp"
 #include "granary/core/config_error.hpp"
 #include "granary/core/config_reader.hpp"
 #include "granary/core/pose.hpp"
@@ -52,9 +53,7 @@ void write_extrinsics_yaml(const std::string& path, const Extrinsics& extrinsics
     y << YAML::EndMap;
   }
   y << YAML::EndMap << YAML::EndMap;
-  std::ofstream out(path);
-  out << y.c_str() << "\n";
-  if (!out) throw std::runtime_error(path + ": cannot write");
+  core::write_file_atomically(path, std::string(y.c_str()) + "\n");
 }
 
 Extrinsics parse_extrinsics_yaml(const std::string& yaml_text, const std::string& source) {

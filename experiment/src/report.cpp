@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "granary/core/atomic_file.hpp"
 #include "granary/core/cloud_file.hpp"
 #include "granary/core/config_error.hpp"
 #include "granary/core/config_reader.hpp"
@@ -288,27 +289,21 @@ std::string paper_table(const ExperimentOutcome& o) {
 void write_outputs(const ExperimentOutcome& o, const std::string& dir) {
   namespace fs = std::filesystem;
   fs::create_directories(fs::path(dir) / "clouds");
-  {
-    std::ofstream out(fs::path(dir) / "report.json");
-    out << report_json(o).dump(2) << "\n";
-    if (!out) throw std::runtime_error((fs::path(dir) / "report.json").string() + ": cannot write");
-  }
-  {
-    std::ofstream out(fs::path(dir) / "report.md");
-    out << report_markdown(o);
-    if (!out) throw std::runtime_error((fs::path(dir) / "report.md").string() + ": cannot write");
-  }
+  // The completion marker goes first and comes back last: a run that fails between leaves none.
+  fs::remove(fs::path(dir) / "report.json");
+  core::OutputFiles files(dir);
+  core::write_file_atomically(files.path("report.md"), report_markdown(o));
   for (const auto& [file, extrinsics] : {std::pair<std::string, std::string>{"top_view_before.png", "initial"},
                                          {"top_view_after.png", registration::to_string(o.config.primary_method)}}) {
     const MergedCloud merged = merged_cloud(o, extrinsics);
-    write_top_view_png((fs::path(dir) / file).string(), *merged.cloud, merged.sensor_index);
+    write_top_view_png(files.path(file), *merged.cloud, merged.sensor_index);
   }
   Extrinsics gt;
   Extrinsics init;
   Extrinsics est;
   gt.base_frame = init.base_frame = est.base_frame = kBaseFrame;
   for (const auto& s : o.sensors) {
-    core::write_scan_pcd((fs::path(dir) / "clouds" / (s.mount.name + ".pcd")).string(), s.scan);
+    core::write_scan_pcd(files.path("clouds/" + s.mount.name + ".pcd"), s.scan);
     gt.sensors.push_back({s.mount.name, s.mount.T_base_sensor});
     init.sensors.push_back({s.mount.name, s.T_base_sensor_init});
     if (s.mount.name == o.star.reference.sensor) est.sensors.push_back({s.mount.name, s.T_base_sensor_init});
@@ -318,15 +313,18 @@ void write_outputs(const ExperimentOutcome& o, const std::string& dir) {
       }
     }
   }
-  write_extrinsics_yaml((fs::path(dir) / "extrinsics_gt.yaml").string(), gt,
-                        "granary: true T_base_sensor of the simulated rig");
-  write_extrinsics_yaml((fs::path(dir) / "extrinsics_init.yaml").string(), init,
+  write_extrinsics_yaml(files.path("extrinsics_gt.yaml"), gt, "granary: true T_base_sensor of the simulated rig");
+  write_extrinsics_yaml(files.path("extrinsics_init.yaml"), init,
                         "granary: initial T_base_sensor (truth perturbed: the mechanical measurement)");
-  write_extrinsics_yaml((fs::path(dir) / "extrinsics_est.yaml").string(), est,
+  write_extrinsics_yaml(files.path("extrinsics_est.yaml"), est,
                         "granary: estimated T_base_sensor by " + registration::to_string(o.config.primary_method) +
                             "; the reference '" + o.star.reference.sensor + "' keeps its initial extrinsic");
-  detail::write_text_file((fs::path(dir) / "extrinsics_est.urdf").string(), urdf_joints(est));
-  detail::write_text_file((fs::path(dir) / "extrinsics_est_static_tf.txt").string(), static_transform_commands(est));
+  core::write_file_atomically(files.path("extrinsics_est.urdf"), urdf_joints(est));
+  core::write_file_atomically(files.path("extrinsics_est_static_tf.txt"), static_transform_commands(est));
+  nlohmann::json report = report_json(o);
+  report["complete"] = true;
+  core::write_file_atomically(files.path("report.json"), report.dump(2) + "\n");
+  files.commit();
 }
 
 }  // namespace granary::experiment

@@ -41,11 +41,4 @@ inline std::string padded(const std::string& s, std::size_t width) {
   return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
 }
 
-// Throws std::runtime_error naming the path when it cannot be written.
-inline void write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error(path + ": cannot write");
-}
-
 }  // namespace granary::experiment::detail

@@ -29,4 +29,8 @@ struct RgbImage {
 // naming the path when the file cannot be written.
 void write_png(const std::string& path, const RgbImage& image);
 
+// True when PATH holds a PNG from its signature to its closing IEND chunk: a writer that ran out
+// of room (gnuplot does not notice) leaves one cut short.
+bool is_whole_png(const std::string& path);
+
 }  // namespace granary::core
