@@ -1,4 +1,7 @@
-// granary check: a regression gate against a baseline; exit 1 on any regression.
+// granary check: a regression gate against a baseline; exit 1 on any regression, and on a run or
+// sweep that did not complete.
+#include <pcl/console/print.h>
+
 #include <iostream>
 #include <memory>
 #include <string>
@@ -16,6 +19,12 @@ struct CheckArgs {
 
 int run_check(const CheckArgs& a) {
   const auto checks = studies::load_baseline(a.baseline);
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // a cloud that does not parse: our one line
+  const std::string problem = studies::unfinished_problem(a.target);
+  if (!problem.empty()) {
+    std::cerr << "granary: check fails: " << problem << "\n";
+    return kExitFailedCheck;
+  }
   const auto regressions = studies::check_against_baseline(a.target, checks);
   for (const auto& r : regressions) std::cout << "REGRESSION " << r.message << "\n";
   std::cout << "granary: " << checks.size() - regressions.size() << " of " << checks.size() << " checks pass against "

@@ -1,6 +1,5 @@
 // granary sweep / merge / summarize: studies of many trials, kept in an SQLite store.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -9,8 +8,9 @@
 #include <pcl/console/print.h>
 
 #include "command.hpp"
+#include "granary/core/atomic_file.hpp"
 #include "granary/core/config_error.hpp"
-#include "granary/studies/results_store.hpp"
+#include "granary/studies/store_merge.hpp"
 #include "granary/studies/sweep.hpp"
 #include "granary/studies/sweep_summary.hpp"
 
@@ -45,6 +45,7 @@ int run_sweep(const SweepArgs& a) {
     throw core::ConfigError("--shard", 0, "", "expected I/N, got '" + a.shard + "'");
   }
   const studies::SweepSpec spec = studies::load_sweep_spec(a.spec);
+  core::require_writable_directory(a.out, "--out");
   // A registration that fails is a stored result; PCL's own complaints would bury the progress.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   const studies::SweepRunSummary s = studies::run_sweep(spec, a.out, options);
@@ -59,17 +60,9 @@ struct MergeArgs {
 };
 
 int run_merge(const MergeArgs& a) {
-  for (const auto& d : a.dirs) {
-    if (!fs::is_regular_file(fs::path(d) / "results.sqlite")) {
-      throw core::ConfigError((fs::path(d) / "results.sqlite").string(), 0, "", "no results store here");
-    }
-  }
-  fs::create_directories(a.out);
-  studies::ResultsStore store((fs::path(a.out) / "results.sqlite").string(), true);
-  std::size_t added = 0;
-  for (const auto& d : a.dirs) added += store.merge_from((fs::path(d) / "results.sqlite").string());
-  std::cout << "granary: merged " << a.dirs.size() << " stores into " << a.out << "/results.sqlite: " << added
-            << " trials added, " << store.trial_count() << " in all\n";
+  const studies::MergeSummary m = studies::merge_stores(a.dirs, a.out);
+  std::cout << "granary: merged " << a.dirs.size() << " stores into " << a.out << "/results.sqlite: " << m.added
+            << " trials added, " << m.total << " in all\n";
   return kExitOk;
 }
 
@@ -82,11 +75,15 @@ struct SummarizeArgs {
 int run_summarize(const SummarizeArgs& a) {
   studies::SuccessCriterion success{a.max_rotation_deg, a.max_translation_m};
   const studies::SweepSummary s = studies::summarize_sweep(a.dir, success);
+  core::require_writable_directory(a.dir, "summarize DIR");
   std::cout << studies::summary_table(s);
-  const fs::path d(a.dir);
-  std::ofstream(d / "summary.csv") << studies::summary_csv(s);
+  core::OutputFiles files(a.dir);
+  core::write_file_atomically(files.path("summary.csv"), studies::summary_csv(s));
   const std::vector<std::string> images = studies::plot_summary(s, a.dir);
-  std::ofstream(d / "summary.md") << studies::summary_markdown(s, images);
+  for (const auto& i : images) files.path(i);
+  core::write_file_atomically(files.path("summary.md"), studies::summary_markdown(s, images));
+  files.commit();
+  const fs::path d(a.dir);
   std::cout << "\nwrote " << (d / "summary.csv").string() << ", " << (d / "summary.md").string();
   for (const auto& i : images) std::cout << ", " << (d / i).string();
   std::cout << "\n";

@@ -65,12 +65,15 @@ granary_test_binary(studies_tests granary_studies
   studies/sweep_runner_test.cpp
   studies/results_store_test.cpp
   studies/sweep_summary_test.cpp
-  studies/regression_check_test.cpp)
+  studies/regression_check_test.cpp
+  studies/store_merge_test.cpp)
 granary_test_binary(apps_tests granary_studies
   apps/cli_test.cpp
   apps/cli_scene_test.cpp
   apps/register_cli_test.cpp
-  apps/sweep_cli_test.cpp)
+  apps/sweep_cli_test.cpp
+  apps/store_safety_cli_test.cpp
+  apps/disk_full_cli_test.cpp)
 add_dependencies(apps_tests granary)
 
 # The layering (docs/conventions.md#layers): no #include or link reaches a layer above, and the

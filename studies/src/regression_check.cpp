@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "granary/core/config_error.hpp"
+#include "granary/experiment/run_completeness.hpp"
 #include "granary/studies/sweep_summary.hpp"
 
 namespace granary::studies {
@@ -83,11 +84,26 @@ std::vector<BaselineCheck> load_baseline(const std::string& path) {
   return checks;
 }
 
+namespace {
+
+bool is_sweep_dir(const fs::path& p) {
+  return fs::is_directory(p) && fs::exists(p / "results.sqlite") && !fs::exists(p / "report.json");
+}
+
+}  // namespace
+
+std::string unfinished_problem(const std::string& target) {
+  if (!is_sweep_dir(target)) return experiment::incomplete_run_problem(target);
+  const SweepSummary s = summarize_sweep(target);
+  if (!s.partial()) return "";
+  return (fs::path(target) / "results.sqlite").string() + ": holds " + std::to_string(s.trials_finished) + " of " +
+         std::to_string(s.trials_total) + " trials: the sweep did not complete (resume it, or merge its shards)";
+}
+
 std::vector<Regression> check_against_baseline(const std::string& target, const std::vector<BaselineCheck>& checks) {
   std::vector<Regression> out;
   const fs::path p(target);
-  const bool sweep = fs::is_directory(p) && fs::exists(p / "results.sqlite") && !fs::exists(p / "report.json");
-  if (sweep) {
+  if (is_sweep_dir(p)) {
     const SweepSummary s = summarize_sweep(target);
     for (const auto& c : checks) {
       bool matched = false;

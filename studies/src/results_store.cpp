@@ -3,14 +3,20 @@
 #include <sqlite3.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
 
 #include "granary/core/config_error.hpp"
+#include "store_statement.hpp"
 
 namespace granary::studies {
 namespace {
+
+using detail::Statement;
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -24,53 +30,41 @@ CREATE TABLE IF NOT EXISTS results(
   PRIMARY KEY(trial, sensor, method));
 )sql";
 
-// A prepared statement, finalised on scope exit.
-class Statement {
- public:
-  Statement(sqlite3* db, const std::string& sql) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK) {
-      throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db));
+// SQLite reads a truncated file as a corrupt one; its header says how long the file must be.
+void check_not_truncated(const std::string& path) {
+  unsigned char h[100] = {};
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  const std::size_t n = f ? std::fread(h, 1, sizeof h, f) : 0;
+  if (f) std::fclose(f);
+  if (n < sizeof h || std::memcmp(h, "SQLite format 3", 16) != 0) return;  // not SQLite: said when opened
+  const auto be32 = [&](int i) {
+    return std::uint32_t(h[i]) << 24 | std::uint32_t(h[i + 1]) << 16 | h[i + 2] << 8 | h[i + 3];
+  };
+  const std::uint64_t page = h[16] == 0 && h[17] == 1 ? 65536 : (std::uint64_t(h[16]) << 8 | h[17]);
+  const bool count_valid = be32(24) == be32(92);  // the header's page count is trusted only then
+  const std::uint64_t expected = page * be32(28);
+  const std::uint64_t size = std::filesystem::file_size(path);
+  if (count_valid && size < expected) {
+    throw core::ConfigError(
+        path, 0, "",
+        "the results store is truncated (" + std::to_string(size) + " of " + std::to_string(expected) + " bytes)");
+  }
+}
+
+// SQLite URIs reserve these; a path holding them must be escaped to name the same file.
+std::string uri_of(const std::string& path) {
+  std::string uri = "file:";
+  for (char c : path) {
+    if (c == '%' || c == '?' || c == '#') {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", static_cast<unsigned char>(c));
+      uri += hex;
+    } else {
+      uri += c;
     }
   }
-  ~Statement() { sqlite3_finalize(stmt_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-
-  Statement& text(int i, const std::string& v) {
-    sqlite3_bind_text(stmt_, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
-    return *this;
-  }
-  Statement& integer(int i, std::int64_t v) {
-    sqlite3_bind_int64(stmt_, i, v);
-    return *this;
-  }
-  Statement& real(int i, double v) {
-    if (std::isfinite(v))
-      sqlite3_bind_double(stmt_, i, v);
-    else
-      sqlite3_bind_null(stmt_, i);
-    return *this;
-  }
-  bool step() {  // true while rows come
-    const int rc = sqlite3_step(stmt_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db_));
-  }
-  std::string column_text(int i) const {
-    const auto* t = sqlite3_column_text(stmt_, i);
-    return t ? reinterpret_cast<const char*>(t) : "";
-  }
-  std::int64_t column_int(int i) const { return sqlite3_column_int64(stmt_, i); }
-  double column_real(int i) const {
-    return sqlite3_column_type(stmt_, i) == SQLITE_NULL ? std::numeric_limits<double>::quiet_NaN()
-                                                        : sqlite3_column_double(stmt_, i);
-  }
-
- private:
-  sqlite3* db_;
-  sqlite3_stmt* stmt_ = nullptr;
-};
+  return uri;
+}
 
 double number_of(const nlohmann::json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::numeric_limits<double>::quiet_NaN();
@@ -78,55 +72,112 @@ double number_of(const nlohmann::json& j, const char* key) {
 
 }  // namespace
 
-ResultsStore::ResultsStore(const std::string& path, bool create) : path_(path) {
-  if (!create && !std::filesystem::is_regular_file(path)) throw core::ConfigError(path, 0, "", "no results store here");
-  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0) | SQLITE_OPEN_FULLMUTEX;
-  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
-    const std::string message = db_ ? sqlite3_errmsg(db_) : "cannot open";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw core::ConfigError(path, 0, "", "cannot open the results store: " + message);
-  }
-  sqlite3_busy_timeout(db_, 10000);
+ResultsStore::ResultsStore(const std::string& path, StoreAccess access) : path_(path), access_(access) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const bool exists = fs::is_regular_file(path, ec);
+  if (access == StoreAccess::kReadOnly && !exists) throw core::ConfigError(path, 0, "", "no results store here");
+  if (exists) check_not_truncated(path);
+  // Readers never write: no schema, no journal switch, and a read-only file is readable.
+  const int flags =
+      (access == StoreAccess::kReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
+      SQLITE_OPEN_FULLMUTEX | SQLITE_OPEN_URI;
+  const int rc = sqlite3_open_v2(uri_of(path).c_str(), &db_, flags, nullptr);
   try {
-    exec("PRAGMA journal_mode=WAL;");
-    exec("PRAGMA synchronous=NORMAL;");
-    exec(kSchema);
-  } catch (const std::exception& e) {
+    if (rc != SQLITE_OK) detail::throw_store_error(path, db_, rc);
+    sqlite3_busy_timeout(db_, 2000);
+    if (exists) check_contents();
+    if (access == StoreAccess::kReadWrite) {
+      exec("PRAGMA journal_mode=WAL;");
+      exec("PRAGMA synchronous=NORMAL;");
+      if (!exists) exec(kSchema);
+    }
+  } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;
-    throw core::ConfigError(path, 0, "", std::string("not a granary results store (") + e.what() + ")");
+    // A store this call began and could not finish is no store: leave no file behind.
+    if (!exists && access == StoreAccess::kReadWrite) {
+      for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(path + suffix, ec);
+    }
+    throw;
   }
 }
 
-ResultsStore::~ResultsStore() { sqlite3_close(db_); }
+ResultsStore::~ResultsStore() {
+  // At rest a store is one file again, so that readers need no -wal or -shm beside it.
+  if (access_ == StoreAccess::kReadWrite) sqlite3_exec(db_, "PRAGMA journal_mode=DELETE;", nullptr, nullptr, nullptr);
+  sqlite3_close(db_);
+}
 
-void ResultsStore::exec(const std::string& sql) const {
-  char* error = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
-    const std::string message = error ? error : "error";
-    sqlite3_free(error);
-    throw std::runtime_error("sqlite: " + message);
-  }
+// Before a writer changes a byte: a store that is not whole is refused as it is.
+void ResultsStore::check_contents() const {
+  check_schema();
+  trials_total();
+  swept_fields();
+  if (access_ == StoreAccess::kReadOnly) return;  // a reader meets any damage where it reads
+  Statement check(db_, path_, "PRAGMA quick_check;");
+  if (!check.step() || check.column_text(0) != "ok")
+    throw core::ConfigError(path_, 0, "", "the results store is corrupt");
+}
+
+void ResultsStore::check_schema() const {
+  Statement tables(db_, path_,
+                   "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name IN ('meta', 'trials', 'results')");
+  tables.step();
+  if (tables.column_int(0) != 3)
+    throw core::ConfigError(path_, 0, "", "not a granary results store (no meta, trials and results tables)");
+  // Each query this store runs, prepared once: a table without granary's columns fails here.
+  Statement(db_, path_, "SELECT key, value FROM meta LIMIT 0");
+  Statement(db_, path_, "SELECT trial, cell, seed, params, status, error, wall_ms, report FROM trials LIMIT 0");
+  Statement(db_, path_,
+            "SELECT trial, cell, seed, sensor, target, pair_kind, method, converged, rotation_error_deg, "
+            "translation_error_m, point_to_plane_error_m, time_ms FROM results LIMIT 0");
+}
+
+void ResultsStore::exec(const std::string& sql) const { detail::exec(db_, path_, sql); }
+
+void ResultsStore::settle() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement mode(db_, path_, "PRAGMA journal_mode=DELETE;");
+  if (!mode.step() || mode.column_text(0) != "delete")
+    throw std::runtime_error(path_ + ": cannot write the results store (its write-ahead log did not fold back)");
 }
 
 std::string ResultsStore::meta(const std::string& key) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  Statement s(db_, "SELECT value FROM meta WHERE key = ?1");
+  Statement s(db_, path_, "SELECT value FROM meta WHERE key = ?1");
   s.text(1, key);
   return s.step() ? s.column_text(0) : "";
 }
 
 void ResultsStore::set_meta(const std::string& key, const std::string& value) {
   std::lock_guard<std::mutex> lock(mutex_);
-  Statement s(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?1, ?2)");
+  Statement s(db_, path_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?1, ?2)");
   s.text(1, key).text(2, value).step();
+}
+
+std::size_t ResultsStore::trials_total() const {
+  const std::string total = meta("trials_total");
+  if (total.size() > 18 || total.find_first_not_of("0123456789") != std::string::npos)
+    throw core::ConfigError(path_, 0, "meta.trials_total", "expected a count of trials, got '" + total + "'");
+  return total.empty() ? 0 : std::stoul(total);
+}
+
+std::vector<std::string> ResultsStore::swept_fields() const {
+  const std::string text = meta("swept_fields");
+  const auto fields = nlohmann::json::parse(text.empty() ? "[]" : text, nullptr, false);
+  std::vector<std::string> out;
+  for (const auto& f : fields.is_array() ? fields : nlohmann::json::array({nullptr})) {
+    if (!f.is_string()) throw core::ConfigError(path_, 0, "meta.swept_fields", "expected a JSON list of field names");
+    out.push_back(f.get<std::string>());
+  }
+  return out;
 }
 
 std::set<std::string> ResultsStore::trial_keys() const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::set<std::string> keys;
-  Statement s(db_, "SELECT trial FROM trials");
+  Statement s(db_, path_, "SELECT trial FROM trials");
   while (s.step()) keys.insert(s.column_text(0));
   return keys;
 }
@@ -137,7 +188,7 @@ void ResultsStore::add_trial(const StoredTrial& t, const nlohmann::json& report)
   std::lock_guard<std::mutex> lock(mutex_);
   exec("BEGIN IMMEDIATE;");
   try {
-    Statement trial(db_,
+    Statement trial(db_, path_,
                     "INSERT OR IGNORE INTO trials(trial, cell, seed, params, status, error, wall_ms, report) "
                     "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
     trial.text(1, t.trial).integer(2, t.cell).integer(3, static_cast<std::int64_t>(t.seed)).text(4, t.params);
@@ -146,7 +197,7 @@ void ResultsStore::add_trial(const StoredTrial& t, const nlohmann::json& report)
     const bool added = sqlite3_changes(db_) > 0;  // else the trial was already stored: keep its results too
     if (added && report.contains("results")) {
       for (const auto& r : report["results"]) {
-        Statement row(db_,
+        Statement row(db_, path_,
                       "INSERT OR IGNORE INTO results(trial, cell, seed, sensor, target, pair_kind, method, converged, "
                       "rotation_error_deg, translation_error_m, point_to_plane_error_m, time_ms) "
                       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)");
@@ -160,7 +211,7 @@ void ResultsStore::add_trial(const StoredTrial& t, const nlohmann::json& report)
     }
     exec("COMMIT;");
   } catch (...) {
-    exec("ROLLBACK;");
+    sqlite3_exec(db_, "ROLLBACK;", nullptr, nullptr, nullptr);
     throw;
   }
 }
@@ -168,7 +219,7 @@ void ResultsStore::add_trial(const StoredTrial& t, const nlohmann::json& report)
 std::vector<StoredTrial> ResultsStore::trials() const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<StoredTrial> out;
-  Statement s(db_, "SELECT trial, cell, seed, params, status, error, wall_ms FROM trials ORDER BY cell, seed");
+  Statement s(db_, path_, "SELECT trial, cell, seed, params, status, error, wall_ms FROM trials ORDER BY cell, seed");
   while (s.step()) {
     out.push_back({s.column_text(0), static_cast<int>(s.column_int(1)), static_cast<std::uint64_t>(s.column_int(2)),
                    s.column_text(3), s.column_text(4), s.column_text(5), s.column_real(6)});
@@ -179,7 +230,7 @@ std::vector<StoredTrial> ResultsStore::trials() const {
 std::vector<StoredResult> ResultsStore::results() const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<StoredResult> out;
-  Statement s(db_,
+  Statement s(db_, path_,
               "SELECT trial, cell, seed, sensor, target, pair_kind, method, converged, rotation_error_deg, "
               "translation_error_m, point_to_plane_error_m, time_ms FROM results ORDER BY cell, seed, sensor, method");
   while (s.step()) {
@@ -202,13 +253,12 @@ std::vector<StoredResult> ResultsStore::results() const {
 }
 
 std::size_t ResultsStore::merge_from(const std::string& other_path) {
-  if (!std::filesystem::is_regular_file(other_path))
-    throw core::ConfigError(other_path, 0, "", "no results store here");
+  { const ResultsStore other(other_path, StoreAccess::kReadOnly); }  // a granary store, or a clear error now
   const std::size_t before = trial_count();
   std::lock_guard<std::mutex> lock(mutex_);
   {
-    Statement attach(db_, "ATTACH DATABASE ?1 AS other");
-    attach.text(1, other_path).step();
+    Statement attach(db_, path_, "ATTACH DATABASE ?1 AS other");
+    attach.text(1, uri_of(other_path) + "?mode=ro").step();
   }
   try {
     exec("BEGIN IMMEDIATE;");
@@ -219,13 +269,13 @@ std::size_t ResultsStore::merge_from(const std::string& other_path) {
     exec("INSERT OR IGNORE INTO trials SELECT * FROM other.trials;");
     exec("INSERT OR IGNORE INTO meta SELECT * FROM other.meta;");
     exec("COMMIT;");
-  } catch (const std::exception& e) {
-    exec("ROLLBACK;");
-    exec("DETACH DATABASE other;");
-    throw core::ConfigError(other_path, 0, "", std::string("cannot merge: ") + e.what());
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK;", nullptr, nullptr, nullptr);
+    sqlite3_exec(db_, "DETACH DATABASE other;", nullptr, nullptr, nullptr);
+    throw;
   }
   exec("DETACH DATABASE other;");
-  Statement count(db_, "SELECT COUNT(*) FROM trials");
+  Statement count(db_, path_, "SELECT COUNT(*) FROM trials");
   count.step();
   return static_cast<std::size_t>(count.column_int(0)) - before;
 }

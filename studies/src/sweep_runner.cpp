@@ -14,6 +14,7 @@
 #include "granary/experiment/report.hpp"
 #include "granary/registration/pipeline.hpp"
 #include "granary/studies/results_store.hpp"
+#include "granary/studies/store_lock.hpp"
 #include "granary/studies/sweep.hpp"
 
 namespace granary::studies {
@@ -75,13 +76,13 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const std::string& dir, const S
 
   namespace fs = std::filesystem;
   const fs::path db_path = fs::path(dir) / "results.sqlite";
-  const bool existed = fs::exists(db_path);
-  if (existed && !options.resume) {
+  fs::create_directories(dir);
+  const StoreLock lock(dir);  // before the look for a store: two sweeps cannot both find none
+  if (fs::exists(db_path) && !options.resume) {
     throw core::ConfigError(db_path.string(), 0, "",
                             "a results store is already here (pass --resume to complete it, or another --out)");
   }
-  fs::create_directories(dir);
-  ResultsStore store(db_path.string(), true);
+  ResultsStore store(db_path.string(), StoreAccess::kReadWrite);
   const std::string fingerprint = spec.fingerprint();
   const std::string stored = store.meta("fingerprint");
   if (!stored.empty() && stored != fingerprint) {
@@ -91,6 +92,7 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const std::string& dir, const S
   store.set_meta("fingerprint", fingerprint);
   store.set_meta("name", spec.name);
   store.set_meta("spec", spec.source);
+  store.set_meta("granary_version", GRANARY_VERSION);
   store.set_meta("trials_total", std::to_string(all.size()));
   nlohmann::json cells = nlohmann::json::array();
   for (const auto& c : spec.cells) cells.push_back(c.label());

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -154,6 +156,14 @@ void read_grid(core::MapReader& r, SweepSpec& spec) {
     const std::string field = kv.first.Scalar();
     if (!kv.second.IsSequence() || kv.second.size() == 0)
       r.fail("grid." + field, "expected a non-empty list of values");
+    if (std::find(spec.swept_fields.begin(), spec.swept_fields.end(), field) != spec.swept_fields.end())
+      r.fail("grid." + field, "expected each field once");
+    // Two equal values would be two cells with one configuration: trial keys would not be unique.
+    std::set<std::string> values;
+    for (const auto& v : kv.second) {
+      if (!values.insert(emitted(v)).second)
+        r.fail("grid." + field, "expected distinct values, got " + emitted(v) + " twice");
+    }
     spec.swept_fields.push_back(field);
     std::vector<SweepCell> next;
     for (const auto& cell : spec.cells) {
@@ -252,8 +262,31 @@ std::vector<SweepTrial> SweepSpec::trials() const {
   return out;
 }
 
+namespace {
+
+// A YAML document in one spelling: maps with sorted keys, flow style, no comments, so that two
+// files meaning the same experiment give the same text.
+std::string canonical(const YAML::Node& n) {
+  if (n.IsMap()) {
+    std::map<std::string, std::string> sorted;
+    for (const auto& kv : n) sorted[kv.first.Scalar()] = canonical(kv.second);
+    std::string out = "{";
+    for (const auto& [k, v] : sorted) out += (out.size() > 1 ? "," : "") + k + ":" + v;
+    return out + "}";
+  }
+  if (n.IsSequence()) {
+    std::string out = "[";
+    for (const auto& v : n) out += (out.size() > 1 ? "," : "") + canonical(v);
+    return out + "]";
+  }
+  return n.IsScalar() ? n.Scalar() : "~";
+}
+
+}  // namespace
+
 std::string SweepSpec::fingerprint() const {
-  std::string text = base_yaml;
+  // The granary that runs the trials is part of what they are: another version may compute other numbers.
+  std::string text = std::string("granary ") + GRANARY_VERSION + "\n" + canonical(YAML::Load(base_yaml));
   for (const auto& c : cells) text += "\n" + c.label();
   for (auto s : seeds) text += " " + std::to_string(s);
   return std::to_string(core::stream_id(text));

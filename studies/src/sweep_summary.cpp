@@ -1,17 +1,19 @@
 #include "granary/studies/sweep_summary.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "granary/core/atomic_file.hpp"
 #include "granary/core/config_error.hpp"
+#include "granary/core/png_image.hpp"
 
 namespace granary::studies {
 namespace {
@@ -50,13 +52,11 @@ SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& suc
   const fs::path db = fs::path(dir) / "results.sqlite";
   if (!fs::is_regular_file(db))
     throw core::ConfigError(db.string(), 0, "", "no results store here (run granary sweep --out " + dir + ")");
-  ResultsStore store(db.string(), false);
+  ResultsStore store(db.string(), StoreAccess::kReadOnly);
   SweepSummary s;
   s.name = store.meta("name");
-  const std::string total = store.meta("trials_total");
-  s.trials_total = total.empty() ? 0 : std::stoul(total);
-  const auto fields = nlohmann::json::parse(store.meta("swept_fields").empty() ? "[]" : store.meta("swept_fields"));
-  for (const auto& f : fields) s.swept_fields.push_back(f.get<std::string>());
+  s.trials_total = store.trials_total();
+  s.swept_fields = store.swept_fields();
   const auto trials = store.trials();
   s.trials_finished = trials.size();
   for (const auto& t : trials) s.trials_failed += t.status != "ok";
@@ -164,11 +164,60 @@ std::string summary_markdown(const SweepSummary& s, const std::vector<std::strin
   return out.str();
 }
 
+namespace {
+
+// One PNG of one field and sensor, under its final name only once gnuplot has written it whole.
+void plot_series(const SweepSummary& s, const std::string& field, const std::string& sensor,
+                 std::map<std::string, std::vector<std::array<double, 3>>>& methods, const fs::path& dir,
+                 const std::string& base) {
+  std::ostringstream dat;
+  std::vector<std::string> names;
+  for (auto& [method, points] : methods) {
+    std::sort(points.begin(), points.end());
+    dat << "# " << method << "\n";
+    for (const auto& pt : points) dat << pt[0] << " " << pt[1] << " " << pt[2] << "\n";
+    dat << "\n\n";
+    names.push_back(method);
+  }
+  const fs::path data = dir / ("." + base + ".dat");
+  const fs::path script = dir / ("." + base + ".gp");
+  core::write_file_atomically(data.string(), dat.str());
+  const std::string final_png = (dir / (base + ".png")).string();
+  const auto plot = [&](const std::string& png) {
+    std::ostringstream gp;
+    gp << "set terminal pngcairo size 900,420 noenhanced\nset output '" << png << "'\n"
+       << "set multiplot layout 1,2 title '" << s.name << ": " << sensor << "'\nset grid\nset key top left\n"
+       << "set xlabel '" << field << "'\nset ylabel 'median rotation error (deg)'\nset logscale y\nplot ";
+    for (std::size_t i = 0; i < names.size(); ++i)
+      gp << (i ? ", " : "") << "'" << data.string() << "' index " << i << " using 1:2 with linespoints title '"
+         << names[i] << "'";
+    gp << "\nunset logscale y\nset ylabel 'success rate'\nset yrange [0:1.05]\nplot ";
+    for (std::size_t i = 0; i < names.size(); ++i)
+      gp << (i ? ", " : "") << "'" << data.string() << "' index " << i << " using 1:3 with linespoints title '"
+         << names[i] << "'";
+    gp << "\nunset multiplot\n";
+    core::write_file_atomically(script.string(), gp.str());
+    if (std::system(("gnuplot '" + script.string() + "' > /dev/null 2>&1").c_str()) != 0 || !core::is_whole_png(png))
+      throw std::runtime_error(final_png + ": gnuplot could not write it (is the disk full?)");
+  };
+  try {
+    core::write_file_atomically(final_png, plot);
+  } catch (...) {
+    fs::remove(data);
+    fs::remove(script);
+    throw;  // a plot the summary promises and cannot draw is a failed summary, not a shorter one
+  }
+  fs::remove(data);
+  fs::remove(script);
+}
+
+}  // namespace
+
 std::vector<std::string> plot_summary(const SweepSummary& s, const std::string& dir) {
   std::vector<std::string> written;
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) return written;
   for (const auto& field : s.swept_fields) {
-    // field -> sensor -> method -> [(x, median rot, success)]
+    // sensor -> method -> [(x, median rot, success)]
     std::map<std::string, std::map<std::string, std::vector<std::array<double, 3>>>> series;
     for (const auto& c : s.rows) {
       const auto p = nlohmann::json::parse(c.params, nullptr, false);
@@ -179,38 +228,13 @@ std::vector<std::string> plot_summary(const SweepSummary& s, const std::string& 
       std::string safe = field;
       std::replace(safe.begin(), safe.end(), '.', '_');
       const std::string base = "plot_" + safe + "_" + sensor;
-      const fs::path data = fs::path(dir) / (base + ".dat");
-      std::ofstream dat(data);
-      std::vector<std::string> names;
-      for (auto& [method, points] : methods) {
-        std::sort(points.begin(), points.end());
-        dat << "# " << method << "\n";
-        for (const auto& pt : points) dat << pt[0] << " " << pt[1] << " " << pt[2] << "\n";
-        dat << "\n\n";
-        names.push_back(method);
+      try {
+        plot_series(s, field, sensor, methods, dir, base);
+      } catch (...) {
+        for (const auto& w : written) fs::remove(fs::path(dir) / w);  // all the plots, or none
+        throw;
       }
-      dat.close();
-      const fs::path script = fs::path(dir) / (base + ".gp");
-      std::ofstream gp(script);
-      gp << "set terminal pngcairo size 900,420 noenhanced\nset output '" << (fs::path(dir) / (base + ".png")).string()
-         << "'\n"
-         << "set multiplot layout 1,2 title '" << s.name << ": " << sensor << "'\nset grid\nset key top left\n"
-         << "set xlabel '" << field << "'\nset ylabel 'median rotation error (deg)'\nset logscale y\nplot ";
-      for (std::size_t i = 0; i < names.size(); ++i) {
-        gp << (i ? ", " : "") << "'" << data.string() << "' index " << i << " using 1:2 with linespoints title '"
-           << names[i] << "'";
-      }
-      gp << "\nunset logscale y\nset ylabel 'success rate'\nset yrange [0:1.05]\nplot ";
-      for (std::size_t i = 0; i < names.size(); ++i) {
-        gp << (i ? ", " : "") << "'" << data.string() << "' index " << i << " using 1:3 with linespoints title '"
-           << names[i] << "'";
-      }
-      gp << "\nunset multiplot\n";
-      gp.close();
-      if (std::system(("gnuplot '" + script.string() + "' > /dev/null 2>&1").c_str()) == 0)
-        written.push_back(base + ".png");
-      fs::remove(data);
-      fs::remove(script);
+      written.push_back(base + ".png");
     }
   }
   return written;

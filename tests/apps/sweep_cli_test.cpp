@@ -16,10 +16,11 @@ namespace {
 
 using namespace granary::testing;
 using granary::studies::ResultsStore;
+using granary::studies::StoreAccess;
 
 // Every stored metric of a sweep, keyed by trial, sensor and method.
 std::map<std::string, std::string> rows_of(const fs::path& dir) {
-  ResultsStore store((dir / "results.sqlite").string(), false);
+  ResultsStore store((dir / "results.sqlite").string(), StoreAccess::kReadOnly);
   std::map<std::string, std::string> rows;
   for (const auto& r : store.results()) {
     char text[256];
@@ -65,13 +66,14 @@ TEST_F(SweepCliTest, AKilledSweepResumesToExactlyTheUninterruptedRows) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if (!fs::exists(dir / "killed" / "results.sqlite")) continue;
     try {
-      stored = ResultsStore((dir / "killed" / "results.sqlite").string(), false).trial_count();
+      stored = ResultsStore((dir / "killed" / "results.sqlite").string(), StoreAccess::kReadOnly).trial_count();
     } catch (const std::exception&) {
     }
   }
   ASSERT_EQ(kill(pid, SIGKILL), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  const std::size_t at_kill = ResultsStore((dir / "killed" / "results.sqlite").string(), false).trial_count();
+  const std::size_t at_kill =
+      ResultsStore((dir / "killed" / "results.sqlite").string(), StoreAccess::kReadOnly).trial_count();
   ASSERT_GE(at_kill, 2u);
   ASSERT_LT(at_kill, 6u) << "the sweep finished before it could be killed";
 
@@ -122,7 +124,7 @@ TEST_F(SweepCliTest, SummarizeSaysWhenThereIsNothing) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no results store here"), std::string::npos) << r.err;
   fs::create_directories(dir / "empty");
-  { ResultsStore store((dir / "empty" / "results.sqlite").string(), true); }
+  { ResultsStore store((dir / "empty" / "results.sqlite").string(), StoreAccess::kReadWrite); }
   r = granary("summarize " + (dir / "empty").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("holds no finished trial yet"), std::string::npos) << r.err;

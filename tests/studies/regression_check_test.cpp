@@ -18,7 +18,7 @@ using testing::ScratchDir;
 // A sweep of two cells of front/gicp: cell 0's rotation errors 0.1, 0.2, 0.3 deg (median 0.2,
 // all successes), cell 1's 1.0, 2.0, 3.0 deg (median 2.0, no success).
 void fill_sweep(const ScratchDir& scratch) {
-  ResultsStore store(scratch.store(), true);
+  ResultsStore store(scratch.store(), StoreAccess::kReadWrite);
   store.set_meta("name", "gate");
   store.set_meta("trials_total", "6");
   for (int cell = 0; cell < 2; ++cell) {

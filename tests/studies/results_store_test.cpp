@@ -21,7 +21,7 @@ using testing::kNaN;
 TEST(ResultsStoreTest, RoundTripsTrialsAndResults) {
   ScratchDir scratch;
   {
-    ResultsStore store(scratch.store(), true);
+    ResultsStore store(scratch.store(), StoreAccess::kReadWrite);
     StoredTrial late = ok_trial(1, 2, R"({"pipeline.voxel_leaf_m":0.2})");
     late.wall_ms = 812.5;
     store.add_trial(late, report_of({{"rear", "gicp", false, 3.5, 0.25, 0.125, 40.0}}));
@@ -30,7 +30,7 @@ TEST(ResultsStoreTest, RoundTripsTrialsAndResults) {
         report_of({{"front", "gicp", true, 0.5, 0.01, 0.02, 30.0}, {"front", "icp", true, kNaN, 0.03, 0.04, 5.0}}));
     store.add_trial(testing::failed_trial(1, 7, "{}", "too few points"), nullptr);
   }
-  const ResultsStore store(scratch.store(), false);  // reopened: everything was committed
+  const ResultsStore store(scratch.store(), StoreAccess::kReadOnly);  // reopened: everything was committed
 
   const std::vector<StoredTrial> trials = store.trials();  // by cell, then seed
   ASSERT_EQ(trials.size(), 3u);
@@ -67,7 +67,7 @@ TEST(ResultsStoreTest, RoundTripsTrialsAndResults) {
 
 TEST(ResultsStoreTest, ReportsItsTrialKeysAndKeepsItsMeta) {
   ScratchDir scratch;
-  ResultsStore store(scratch.store(), true);
+  ResultsStore store(scratch.store(), StoreAccess::kReadWrite);
   EXPECT_TRUE(store.trial_keys().empty());
   EXPECT_EQ(store.meta("name"), "");
   store.add_trial(ok_trial(0, 3, "{}"), report_of({}));
@@ -77,12 +77,12 @@ TEST(ResultsStoreTest, ReportsItsTrialKeysAndKeepsItsMeta) {
   store.set_meta("name", "first");
   store.set_meta("name", "second");
   EXPECT_EQ(store.meta("name"), "second");
-  EXPECT_EQ(ResultsStore(scratch.store(), false).meta("name"), "second");
+  EXPECT_EQ(ResultsStore(scratch.store(), StoreAccess::kReadOnly).meta("name"), "second");
 }
 
 TEST(ResultsStoreTest, ATrialAlreadyStoredIsLeftAsItIs) {
   ScratchDir scratch;
-  ResultsStore store(scratch.store(), true);
+  ResultsStore store(scratch.store(), StoreAccess::kReadWrite);
   store.add_trial(ok_trial(0, 1, "{}"), report_of({{"front", "gicp", true, 0.5, 0.01}}));
   // The same trial again, with other numbers and a row the first did not have.
   store.add_trial(testing::failed_trial(0, 1, "{}", "later"),
@@ -98,12 +98,12 @@ TEST(ResultsStoreTest, ATrialAlreadyStoredIsLeftAsItIs) {
 TEST(ResultsStoreTest, MergeAddsExactlyTheOtherStoresNewTrials) {
   ScratchDir mine("granary_studies_mine");
   ScratchDir theirs("granary_studies_theirs");
-  ResultsStore store(mine.store(), true);
+  ResultsStore store(mine.store(), StoreAccess::kReadWrite);
   store.set_meta("name", "mine");
   store.add_trial(ok_trial(0, 1, "{}"), report_of({{"front", "gicp", true, 0.5, 0.01}}));
   store.add_trial(testing::failed_trial(0, 2, "{}", "too few points"), nullptr);
   {
-    ResultsStore other(theirs.store(), true);
+    ResultsStore other(theirs.store(), StoreAccess::kReadWrite);
     other.set_meta("name", "theirs");
     other.set_meta("trials_total", "3");
     // c0-s1 and c0-s2 are already here: neither their trial rows nor their results may come over.
@@ -131,13 +131,15 @@ TEST(ResultsStoreTest, MergeAddsExactlyTheOtherStoresNewTrials) {
 TEST(ResultsStoreTest, WhatIsNotAStoreIsAnErrorNamingTheFile) {
   ScratchDir scratch;
   const std::string missing = scratch.file("missing.sqlite");
-  EXPECT_EQ(testing::config_error_of([&] { ResultsStore(missing, false); }), missing + ": no results store here");
+  EXPECT_EQ(testing::config_error_of([&] { ResultsStore(missing, StoreAccess::kReadOnly); }),
+            missing + ": no results store here");
   const std::string text = scratch.file("notes.sqlite");
   std::ofstream(text) << "these are not the results you are looking for, not even close to a header\n";
-  EXPECT_EQ(
-      testing::config_error_of([&] { ResultsStore(text, false); }).rfind(text + ": not a granary results store", 0),
-      0u);
-  ResultsStore store(scratch.store(), true);
+  EXPECT_EQ(testing::config_error_of([&] {
+              ResultsStore(text, StoreAccess::kReadOnly);
+            }).rfind(text + ": not a granary results store", 0),
+            0u);
+  ResultsStore store(scratch.store(), StoreAccess::kReadWrite);
   EXPECT_EQ(testing::config_error_of([&] { store.merge_from(missing); }), missing + ": no results store here");
 }
 

@@ -35,7 +35,7 @@ TEST(SweepRunnerTest, StoresEveryTrialAndAResumeRunsNothing) {
   EXPECT_EQ(first.failed, 1u);
 
   {
-    const ResultsStore store(scratch.store(), false);
+    const ResultsStore store(scratch.store(), StoreAccess::kReadOnly);
     EXPECT_EQ(store.meta("name"), "tiny");
     EXPECT_EQ(store.meta("spec"), "tiny.yaml");
     EXPECT_EQ(store.meta("fingerprint"), spec.fingerprint());
@@ -72,7 +72,7 @@ TEST(SweepRunnerTest, StoresEveryTrialAndAResumeRunsNothing) {
   EXPECT_EQ(resumed.total, 2u);
   EXPECT_EQ(resumed.skipped, 2u);
   EXPECT_EQ(resumed.finished, 0u);
-  EXPECT_EQ(ResultsStore(scratch.store(), false).trial_count(), 2u);
+  EXPECT_EQ(ResultsStore(scratch.store(), StoreAccess::kReadOnly).trial_count(), 2u);
 
   // Shard 2 of 2 holds the second trial only, already stored.
   SweepOptions shard = quiet(true);
@@ -89,7 +89,7 @@ TEST(SweepRunnerTest, StoresEveryTrialAndAResumeRunsNothing) {
   const SweepSpec other = parse_sweep_spec(std::string(kTinySpec) + "seeds: 2\n", "other.yaml", ".");
   EXPECT_EQ(testing::config_error_of([&] { run_sweep(other, scratch.dir(), quiet(true)); }),
             scratch.store() + ": was made by another sweep spec (its trials differ from other.yaml's)");
-  EXPECT_EQ(ResultsStore(scratch.store(), false).trial_count(), 2u);
+  EXPECT_EQ(ResultsStore(scratch.store(), StoreAccess::kReadOnly).trial_count(), 2u);
 }
 
 TEST(SweepRunnerTest, BadOptionsAreRejectedBeforeAnythingIsWritten) {

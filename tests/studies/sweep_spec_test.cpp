@@ -216,5 +216,19 @@ TEST(SweepSpecTest, ASeedListedTwiceIsRejected) {
   EXPECT_EQ(error_of("seeds: [1, 2, 1]\n"), "spec.yaml:1: seeds: expected distinct seeds, got 1 twice");
 }
 
+// Two equal grid values would be two cells of one configuration: the study would count it twice.
+TEST(SweepSpecTest, AGridValueListedTwiceIsRejected) {
+  EXPECT_EQ(error_of("grid:\n  pipeline.voxel_leaf_m: [0.1, 0.2, 0.1]\n"),
+            "spec.yaml:1: grid.pipeline.voxel_leaf_m: expected distinct values, got 0.1 twice");
+}
+
+// Comments, key order and spacing of the experiment do not make another sweep.
+TEST(SweepSpecTest, TheFingerprintIsOfTheExperimentNotOfHowItsFileIsSpelt) {
+  const auto fingerprint = [](const std::string& yaml) { return parse_sweep_spec(yaml, "s.yaml", ".").fingerprint(); };
+  EXPECT_EQ(fingerprint("overrides: {seed: 4, pipeline: {voxel_leaf_m: 0.2, methods: [gicp]}}\n"),
+            fingerprint("# the same study\noverrides:\n  pipeline:\n    methods: [gicp]   # one method\n"
+                        "    voxel_leaf_m: 0.2\n  seed: 4\n"));
+}
+
 }  // namespace
 }  // namespace granary::studies

@@ -57,7 +57,7 @@ TEST(QuantileTest, IgnoresWhatIsNotFiniteAndIsNaNForNothing) {
 TEST(SweepSummaryTest, QuantilesMeansAndSuccessOfAHandFilledStore) {
   ScratchDir scratch;
   {
-    ResultsStore store(scratch.store(), true);
+    ResultsStore store(scratch.store(), StoreAccess::kReadWrite);
     fill(store);
   }
   const SweepSummary s = summarize_sweep(scratch.dir());
@@ -100,7 +100,7 @@ TEST(SweepSummaryTest, QuantilesMeansAndSuccessOfAHandFilledStore) {
 TEST(SweepSummaryTest, TheSuccessCriterionIsTheCallers) {
   ScratchDir scratch;
   {
-    ResultsStore store(scratch.store(), true);
+    ResultsStore store(scratch.store(), StoreAccess::kReadWrite);
     fill(store);
   }
   const SweepSummary s = summarize_sweep(scratch.dir(), SuccessCriterion{5.0, 0.2});
@@ -111,7 +111,7 @@ TEST(SweepSummaryTest, TheSuccessCriterionIsTheCallers) {
 TEST(SweepSummaryTest, AStoreMissingTrialsIsPartial) {
   ScratchDir scratch;
   {
-    ResultsStore store(scratch.store(), true);
+    ResultsStore store(scratch.store(), StoreAccess::kReadWrite);
     fill(store);
     store.set_meta("trials_total", "10");
   }
@@ -126,7 +126,7 @@ TEST(SweepSummaryTest, NoStoreOrNoTrialIsAnErrorThatSaysSo) {
   EXPECT_EQ(testing::config_error_of([&] { summarize_sweep(scratch.dir()); }).rfind(db + ": no results store here", 0),
             0u);
   {
-    ResultsStore store(db, true);
+    ResultsStore store(db, StoreAccess::kReadWrite);
     store.set_meta("trials_total", "4");
   }
   EXPECT_EQ(testing::config_error_of([&] { summarize_sweep(scratch.dir()); }),
@@ -136,7 +136,7 @@ TEST(SweepSummaryTest, NoStoreOrNoTrialIsAnErrorThatSaysSo) {
 TEST(SweepSummaryTest, CsvShowsTheNumbers) {
   ScratchDir scratch;
   {
-    ResultsStore store(scratch.store(), true);
+    ResultsStore store(scratch.store(), StoreAccess::kReadWrite);
     fill(store);
   }
   std::istringstream csv(summary_csv(summarize_sweep(scratch.dir())));
@@ -156,7 +156,7 @@ TEST(SweepSummaryTest, CsvShowsTheNumbers) {
 TEST(SweepSummaryTest, TableAndMarkdownShowTheNumbers) {
   ScratchDir scratch;
   {
-    ResultsStore store(scratch.store(), true);
+    ResultsStore store(scratch.store(), StoreAccess::kReadWrite);
     fill(store);
   }
   const SweepSummary s = summarize_sweep(scratch.dir());

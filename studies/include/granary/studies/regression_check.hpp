@@ -32,6 +32,11 @@ struct Regression {
 // Throws ConfigError naming the file and field.
 std::vector<BaselineCheck> load_baseline(const std::string& path);
 
+// "" when TARGET holds finished results: a run's complete report and files, or a sweep's store
+// with every trial of its spec. Else one line naming the file and what is missing. A store that
+// is not one is a ConfigError.
+std::string unfinished_problem(const std::string& target);
+
 // A report.json file, a directory holding report.json, or a sweep directory (results.sqlite).
 std::vector<Regression> check_against_baseline(const std::string& report_or_dir,
                                                const std::vector<BaselineCheck>& checks);

@@ -1,4 +1,4 @@
-// The results of a study in SQLite (WAL mode): one row per finished trial with its parameters
+// The results of a study in SQLite (WAL mode while written): one row per finished trial with its parameters
 // and its whole report, and one row per trial, sensor and method with the headline metrics.
 // A trial is committed in one transaction, so a killed sweep leaves whole trials only.
 #pragma once
@@ -39,10 +39,15 @@ struct StoredTrial {
   double wall_ms = 0.0;
 };
 
+// Readers (summarize, check, merge's inputs) open a store read-only and never change a byte of
+// it; a writer (sweep, merge's output) creates the store when missing.
+enum class StoreAccess { kReadOnly, kReadWrite };
+
 class ResultsStore {
  public:
-  // Opens (creating when `create`) DIR/results.sqlite. Throws ConfigError naming the file.
-  ResultsStore(const std::string& path, bool create);
+  // Opens DIR/results.sqlite. A missing, corrupt, foreign, truncated or locked store is a
+  // ConfigError naming the file and what is wrong; a write the disk refuses, a runtime_error.
+  ResultsStore(const std::string& path, StoreAccess access);
   ~ResultsStore();
   ResultsStore(const ResultsStore&) = delete;
   ResultsStore& operator=(const ResultsStore&) = delete;
@@ -51,6 +56,10 @@ class ResultsStore {
   std::string meta(const std::string& key) const;  // "" when absent
   void set_meta(const std::string& key, const std::string& value);
 
+  // The meta fields a sweep writes, checked: a ConfigError naming the file and field otherwise.
+  std::size_t trials_total() const;  // 0 when absent
+  std::vector<std::string> swept_fields() const;
+
   std::set<std::string> trial_keys() const;
   std::size_t trial_count() const;
   // Thread-safe; one transaction per trial. A trial already stored is left as it is.
@@ -58,12 +67,19 @@ class ResultsStore {
 
   std::vector<StoredTrial> trials() const;
   std::vector<StoredResult> results() const;
-  // Copies the trials (and their results) of another store that this one lacks.
+  // Folds the write-ahead log back into the one file and leaves WAL mode, so that the store at
+  // rest is a single file; throws when the disk refuses. The destructor tries the same quietly.
+  void settle();
+  // Copies the trials (and their results) of another store that this one lacks; opens that
+  // store read-only.
   std::size_t merge_from(const std::string& other_path);
 
  private:
   void exec(const std::string& sql) const;
+  void check_contents() const;
+  void check_schema() const;
   std::string path_;
+  StoreAccess access_;
   sqlite3* db_ = nullptr;
   mutable std::mutex mutex_;
 };

@@ -34,7 +34,9 @@ struct SweepSpec {
 
   // cells x seeds, cell-major. Every trial's experiment is parsed (and so validated) here.
   std::vector<SweepTrial> trials() const;
-  // A fingerprint of the trial list: a store made by another spec is refused on --resume.
+  // A fingerprint of what the store holds: granary's version, the experiment canonicalised (key
+  // order, comments and spacing do not count), the cells and the seeds. A store made by another
+  // spec is refused on --resume, and stores of different sweeps by merge.
   std::string fingerprint() const;
 
   std::string base_yaml;  // the experiment with the spec's overrides applied

@@ -45,8 +45,8 @@ std::string summary_csv(const SweepSummary& s);
 std::string summary_markdown(const SweepSummary& s, const std::vector<std::string>& images);
 
 // One PNG per swept numeric field and sensor: median rotation error and success rate vs the
-// field, one line per method. Returns the files written ("" entries skipped); none when gnuplot
-// is missing or nothing numeric was swept.
+// field, one line per method. Returns the files written; none when gnuplot is missing or nothing
+// numeric was swept. Throws std::runtime_error naming the PNG when gnuplot cannot write one.
 std::vector<std::string> plot_summary(const SweepSummary& s, const std::string& dir);
 
 // p-quantile (0..1) by linear interpolation; NaN for no values.
