@@ -83,6 +83,7 @@ int evaluate(const EvaluateOptions& o) {
                            {"file", o.clouds[i].substr(o.clouds[i].find('=') + 1)},
                            {"points", clouds[i].cloud->size()}});
   }
+  fs::create_directories(o.out);
   // The completion marker goes first and comes back last: an evaluation that fails leaves none.
   fs::remove(fs::path(o.out) / "report.json");
   core::OutputFiles files(o.out);

@@ -25,9 +25,9 @@ std::runtime_error write_error(const std::string& path, int error) {
 std::string temp_path_for(const std::string& path) {
   static std::atomic<unsigned> counter{0};
   const fs::path p(path);
-  return (p.parent_path() /
-          ("." + p.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++)))
-      .string();
+  // The extension stays last: some writers (OpenMesh) choose the format by it.
+  const std::string unique = ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  return (p.parent_path() / ("." + p.stem().string() + unique + p.extension().string())).string();
 }
 
 // Flushes FILE's data to the disk: a rename must never publish data still in the page cache.
@@ -91,15 +91,21 @@ void write_file_atomically(const std::string& path, const std::function<void(con
 
 void require_writable_directory(const std::string& dir, const std::string& option) {
   std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw ConfigError(option, 0, "", "expected a directory, '" + dir + "' is a file");
-  fs::create_directories(dir, ec);
-  if (ec) throw ConfigError(option, 0, "", "cannot create the directory '" + dir + "': " + ec.message());
-  const std::string probe = temp_path_for((fs::path(dir) / "probe").string());
+  // A directory still to be made is proved in the deepest one that exists: a command refused
+  // later, for invalid input, then leaves nothing behind, not even an empty --out.
+  fs::path existing = fs::absolute(dir, ec);
+  while (!fs::exists(existing, ec) && existing.has_parent_path() && existing != existing.parent_path())
+    existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec)) {
+    throw ConfigError(option, 0, "",
+                      "expected a directory, '" + (fs::exists(dir, ec) ? dir : existing.string()) + "' is a file");
+  }
+  const std::string probe = temp_path_for((existing / "probe").string());
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) {
-    throw ConfigError(option, 0, "",
-                      "expected a writable directory, '" + dir + "' is not (" + std::strerror(errno) + ")");
+    throw ConfigError(
+        option, 0, "",
+        "expected a writable directory, '" + existing.string() + "' is not (" + std::strerror(errno) + ")");
   }
   ::close(fd);
   ::unlink(probe.c_str());

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "granary/core/atomic_file.hpp"
 #include "granary/scenes/mesh_file.hpp"
 
 namespace granary::scenes {
@@ -83,8 +84,7 @@ FileLabels read_label_file(const std::string& path, std::size_t expected_faces) 
 }
 
 void write_label_file(const Scene& scene, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot write the label file");
+  std::ostringstream out;
   out << "# granary face labels: one line per face, in the mesh's face order: CLASS INSTANCE PLANE_ID\n"
       << "# (PLANE_ID -1: not on a planar primitive). Planes: plane ID NX NY NZ D, the plane n.x + d = 0.\n";
   out.precision(17);
@@ -97,7 +97,7 @@ void write_label_file(const Scene& scene, const std::string& path) {
     const FaceTruth t = scene.truth(static_cast<int>(f));
     out << to_string(t.semantic) << " " << t.instance << " " << t.plane_id << "\n";
   }
-  if (!out) throw std::runtime_error(path + ": cannot write the label file");
+  core::write_file_atomically(path, out.str());
 }
 
 }  // namespace granary::scenes

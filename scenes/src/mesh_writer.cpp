@@ -3,6 +3,7 @@
 
 #include "granary/scenes/mesh_file.hpp"
 
+#include "granary/core/atomic_file.hpp"
 #include "granary/core/file_name.hpp"
 #include "mesh_labels.hpp"
 #include "mesh_points.hpp"
@@ -35,7 +36,7 @@ void add_truth_properties(const Scene& scene, const std::vector<int>& source_fac
   }
 }
 
-void write_openmesh(const Mesh& mesh, const std::string& path, const std::string& ext) {
+void write_openmesh(const Mesh& mesh, const std::string& path, const std::string& shown, const std::string& ext) {
   OpenMesh::IO::Options io = OpenMesh::IO::Options::FaceColor;
   if (ext == ".ply") io += OpenMesh::IO::Options::Custom;  // ASCII: OpenMesh reads custom properties only so
   // OpenMesh's writers log progress and failures on their own streams; granary says which file.
@@ -46,7 +47,7 @@ void write_openmesh(const Mesh& mesh, const std::string& path, const std::string
   omlog().enable();
   omout().enable();
   omerr().enable();
-  if (!ok) throw std::runtime_error(path + ": cannot write the mesh");
+  if (!ok) throw std::runtime_error(shown + ": cannot write the mesh");
 }
 
 // The scene as written, face by face, so that its label file pairs with the mesh file.
@@ -65,7 +66,11 @@ std::vector<std::string> write_scene_mesh(const Scene& scene, const std::string&
   std::vector<int> source_face;
   Mesh mesh = welded(scene, &source_face);
   add_truth_properties(scene, source_face, mesh);
-  write_openmesh(mesh, path, ext);
+  if (ext == ".ply") {
+    core::write_file_atomically(path, [&](const std::string& temp) { write_openmesh(mesh, temp, path, ext); });
+  } else {
+    write_openmesh(mesh, path, path, ext);  // OBJ writes its .mtl beside, named after the file: in place
+  }
   write_label_file(in_written_order(scene, mesh, source_face), path + ".labels");
   std::vector<std::string> written = {path, path + ".labels"};
   if (ext == ".obj" && fs::exists(fs::path(path).replace_extension(".mtl"))) {

@@ -50,6 +50,7 @@ MergeSummary merge_stores(const std::vector<std::string>& input_dirs, const std:
   SameSweep same;
   for (const auto& store : inputs) same.check(store);  // before --out is touched at all
   core::require_writable_directory(out_dir, "--out");
+  fs::create_directories(out_dir);
   const StoreLock lock(out_dir);
   const bool had = fs::exists(out_store);
   const std::size_t existing = had ? same.check(out_store) : 0;

@@ -79,19 +79,15 @@ TEST_F(AtomicFileTest, OutputsOfACommandThatFailsAreRemovedAndOfOneThatEndsKept)
   EXPECT_EQ(text_of(dir / "a.txt"), "a");
 }
 
-TEST_F(AtomicFileTest, AnOutOptionThatIsAFileIsRefusedBeforeAnyWork) {
+TEST_F(AtomicFileTest, AnOutThatIsAFileIsRefusedAndOneStillToBeMadeIsNotMadeYet) {
   const std::string file = (dir / "plain").string();
   std::ofstream(file) << "x";
   EXPECT_EQ(testing::config_error_of([&] { require_writable_directory(file, "--out"); }),
             "--out: expected a directory, '" + file + "' is a file");
-  EXPECT_EQ(testing::config_error_of([&] {
-              require_writable_directory(file + "/sub", "--out");
-            }).rfind("--out: cannot create the directory", 0),
-            0u);
-  const std::string fresh = (dir / "new" / "deeper").string();
-  require_writable_directory(fresh, "--out");
-  EXPECT_TRUE(fs::is_directory(fresh));
-  EXPECT_TRUE(fs::is_empty(fresh));  // the probe is gone
+  EXPECT_EQ(testing::config_error_of([&] { require_writable_directory(file + "/sub", "--out"); }),
+            "--out: expected a directory, '" + file + "' is a file");
+  require_writable_directory((dir / "new" / "deeper").string(), "--out");
+  EXPECT_EQ(entries(), 1u);  // nothing made: no --out yet, and the probe is gone
 }
 
 }  // namespace

@@ -17,8 +17,9 @@ void write_file_atomically(const std::string& path, const std::string& text);
 // WRITE's own exception (which should name PATH, not the temporary) goes on.
 void write_file_atomically(const std::string& path, const std::function<void(const std::string& temp_path)>& write);
 
-// Creates DIR when missing and proves that a file can be made in it, before any work is done.
-// Throws ConfigError naming OPTION ("--out") and what is wrong.
+// Proves, before any work is done, that files can be made in DIR (or, when DIR is still to be
+// made, in the deepest directory of its path that exists); creates nothing. Throws ConfigError
+// naming OPTION ("--out") and what is wrong.
 void require_writable_directory(const std::string& dir, const std::string& option);
 
 // The files one command writes: removed again unless commit() is reached, so that a command
