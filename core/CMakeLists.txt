@@ -8,7 +8,8 @@ add_library(granary_core
   src/pcd_header_check.cpp
   src/ply_header_check.cpp
   src/png_image.cpp
-  src/yaml_text.cpp)
+  src/yaml_text.cpp
+  src/atomic_file.cpp)
 target_include_directories(granary_core PUBLIC include)
 target_include_directories(granary_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 find_package(PNG REQUIRED)

@@ -20,7 +20,8 @@ granary_test_binary(core_tests granary_core
   core/png_image_test.cpp
   core/cloud_file_test.cpp
   core/yaml_text_test.cpp
-  core/cloud_file_check_test.cpp)
+  core/cloud_file_check_test.cpp
+  core/atomic_file_test.cpp)
 granary_test_binary(scenes_tests granary_scenes
   scenes/scene_test.cpp
   scenes/warehouse_test.cpp
@@ -68,14 +69,17 @@ granary_test_binary(studies_tests granary_studies
   studies/results_store_test.cpp
   studies/sweep_summary_test.cpp
   studies/regression_check_test.cpp
-  studies/slurm_job_test.cpp)
+  studies/slurm_job_test.cpp
+  studies/store_merge_test.cpp)
 granary_test_binary(apps_tests granary_studies
   apps/cli_test.cpp
   apps/cli_scene_test.cpp
   apps/register_cli_test.cpp
   apps/sweep_cli_test.cpp
   apps/duplicate_key_cli_test.cpp
-  apps/sweep_slurm_cli_test.cpp)
+  apps/sweep_slurm_cli_test.cpp
+  apps/store_safety_cli_test.cpp
+  apps/disk_full_cli_test.cpp)
 add_dependencies(apps_tests granary)
 
 # The layering (docs/conventions.md#layers): no #include or link reaches a layer above, and the

@@ -36,7 +36,7 @@ TEST(SweepRunnerTest, StoresEveryTrialAndAResumeRunsNothing) {
   EXPECT_EQ(first.failed, 1u);
 
   {
-    const ResultsStore store(scratch.store(), false);
+    const ResultsStore store(scratch.store(), StoreAccess::kReadOnly);
     EXPECT_EQ(store.meta("name"), "tiny");
     EXPECT_EQ(store.meta("spec"), "tiny.yaml");
     EXPECT_EQ(store.meta("fingerprint"), spec.fingerprint());
@@ -73,7 +73,7 @@ TEST(SweepRunnerTest, StoresEveryTrialAndAResumeRunsNothing) {
   EXPECT_EQ(resumed.total, 2u);
   EXPECT_EQ(resumed.skipped, 2u);
   EXPECT_EQ(resumed.finished, 0u);
-  EXPECT_EQ(ResultsStore(scratch.store(), false).trial_count(), 2u);
+  EXPECT_EQ(ResultsStore(scratch.store(), StoreAccess::kReadOnly).trial_count(), 2u);
 
   // Shard 2 of 2 holds the second trial only, already stored.
   SweepOptions shard = quiet(true);
@@ -90,7 +90,7 @@ TEST(SweepRunnerTest, StoresEveryTrialAndAResumeRunsNothing) {
   const SweepSpec other = parse_sweep_spec(std::string(kTinySpec) + "seeds: 2\n", "other.yaml", ".");
   EXPECT_EQ(testing::config_error_of([&] { run_sweep(other, scratch.dir(), quiet(true)); }),
             scratch.store() + ": was made by another sweep spec (its trials differ from other.yaml's)");
-  EXPECT_EQ(ResultsStore(scratch.store(), false).trial_count(), 2u);
+  EXPECT_EQ(ResultsStore(scratch.store(), StoreAccess::kReadOnly).trial_count(), 2u);
 }
 
 TEST(SweepRunnerTest, BadOptionsAreRejectedBeforeAnythingIsWritten) {
@@ -115,8 +115,8 @@ TEST(SweepRunnerTest, APoseOnlyStudyStoresItsPoseErrorsAndNoMore) {
   const std::string one_trial = "name: one\noverrides:\n  pipeline: {methods: [gicp]}\n";
   run_sweep(parse_sweep_spec(one_trial, "one.yaml", "."), full_dir.dir(), quiet());
   run_sweep(parse_sweep_spec(one_trial + "evaluation: [pose]\n", "one.yaml", "."), lean_dir.dir(), quiet());
-  const ResultsStore full(full_dir.store(), false);
-  const ResultsStore lean(lean_dir.store(), false);
+  const ResultsStore full(full_dir.store(), StoreAccess::kReadOnly);
+  const ResultsStore lean(lean_dir.store(), StoreAccess::kReadOnly);
   EXPECT_EQ(nlohmann::json::parse(full.meta("evaluation")),
             (nlohmann::json{"pose", "point_to_plane", "accuracy_bound", "planar_consistency", "map_quality"}));
   EXPECT_EQ(nlohmann::json::parse(lean.meta("evaluation")), nlohmann::json{"pose"});
