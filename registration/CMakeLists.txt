@@ -6,10 +6,16 @@ add_library(granary_registration
   src/point_to_plane_icp.cpp
   src/ndt.cpp
   src/gicp.cpp
+  src/se3.cpp
+  src/kdtree.cpp
+  src/native_settings.cpp
+  src/point_covariances.cpp
+  src/native_engine.cpp
   src/overlap.cpp
   src/topology.cpp
   src/pipeline.cpp)
 target_include_directories(granary_registration PUBLIC include)
 target_include_directories(granary_registration SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
-target_link_libraries(granary_registration PUBLIC granary_core Eigen3::Eigen ${PCL_LIBRARIES})
+target_link_libraries(granary_registration PUBLIC granary_core Eigen3::Eigen ${PCL_LIBRARIES}
+                      TBB::tbb PRIVATE nanoflann::nanoflann)
 granary_target_options(granary_registration)

@@ -41,6 +41,7 @@ granary_test_binary(sim_tests granary_sim
   sim/render_test.cpp)
 granary_test_binary(registration_tests granary_registration
   registration/method_test.cpp
+  registration/native_engine_test.cpp
   registration/pipeline_test.cpp
   registration/topology_test.cpp)
 granary_test_binary(metrics_tests granary_metrics

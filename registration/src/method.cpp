@@ -8,6 +8,7 @@
 #include <exception>
 #include <stdexcept>
 
+#include "granary/registration/native_engine.hpp"
 #include "method_impl.hpp"
 
 namespace granary::registration {
@@ -52,6 +53,44 @@ void score(const Cloud& source, const pcl::KdTreeFLANN<Point>& target_tree, cons
   r.inlier_rmse_m = std::sqrt(r.fitness_m2);
 }
 
+bool is_native(Method method) { return method == Method::kGicpNative || method == Method::kPointToPlaneNative; }
+
+// Runs a PCL method about the target's centroid: PCL's float solvers (and the BFGS inside its
+// GICP) lose accuracy far from the origin. T = C^-1 * T_c * C with C = translation(-centroid).
+detail::MethodOutput run_pcl_centred(Method method, const Cloud& source, const Cloud& target,
+                                     const Eigen::Isometry3d& T_target_source_init,
+                                     const RegistrationSettings& settings, Eigen::Isometry3d& T_target_source) {
+  Eigen::Vector4d centroid = Eigen::Vector4d::Zero();
+  pcl::compute3DCentroid(target, centroid);
+  const Eigen::Isometry3d C = translation(-centroid.head<3>());
+  const Cloud::Ptr source_c = transformed(source, C);
+  const Cloud::Ptr target_c = transformed(target, C);
+  const Eigen::Matrix4f init_c = (C * T_target_source_init * C.inverse()).matrix().cast<float>();
+  detail::MethodOutput out;
+  switch (method) {
+    case Method::kIcp:
+      out = detail::align_icp(source_c, target_c, init_c, settings);
+      break;
+    case Method::kPointToPlaneIcp:
+      out = detail::align_point_to_plane_icp(source_c, target_c, init_c, settings);
+      break;
+    case Method::kNdt:
+      out = detail::align_ndt(source_c, target_c, init_c, settings);
+      break;
+    case Method::kGicp:
+      out = detail::align_gicp(source_c, target_c, init_c, settings);
+      break;
+    case Method::kGicpNative:
+    case Method::kPointToPlaneNative:
+      throw std::logic_error("run_pcl_centred: not a PCL method");
+  }
+  Eigen::Isometry3d T_c(out.T_target_source.cast<double>());
+  // Re-orthonormalise: the float solve leaves a rotation slightly off SO(3).
+  T_c.linear() = Eigen::Quaterniond(T_c.linear()).normalized().toRotationMatrix();
+  T_target_source = C.inverse() * T_c * C;
+  return out;
+}
+
 }  // namespace
 
 std::string to_string(Method method) {
@@ -64,6 +103,10 @@ std::string to_string(Method method) {
       return "ndt";
     case Method::kGicp:
       return "gicp";
+    case Method::kGicpNative:
+      return "gicp_native";
+    case Method::kPointToPlaneNative:
+      return "p2plane_native";
   }
   return "unknown";
 }
@@ -78,6 +121,10 @@ std::string display_name(Method method) {
       return "NDT";
     case Method::kGicp:
       return "GICP";
+    case Method::kGicpNative:
+      return "GICP (native)";
+    case Method::kPointToPlaneNative:
+      return "Point-to-Plane ICP (native)";
   }
   return "unknown";
 }
@@ -89,7 +136,10 @@ std::optional<Method> method_from_string(const std::string& name) {
   return std::nullopt;
 }
 
-std::vector<Method> all_methods() { return {Method::kIcp, Method::kPointToPlaneIcp, Method::kNdt, Method::kGicp}; }
+std::vector<Method> all_methods() {
+  return {Method::kIcp,  Method::kPointToPlaneIcp, Method::kNdt,
+          Method::kGicp, Method::kGicpNative,      Method::kPointToPlaneNative};
+}
 
 void RegistrationSettings::validate() const {
   require(max_correspondence_distance_m > 0 && std::isfinite(max_correspondence_distance_m),
@@ -102,6 +152,7 @@ void RegistrationSettings::validate() const {
   require(ndt_resolution_m > 0, "ndt_resolution_m", "a positive cell size");
   require(ndt_step_size_m > 0, "ndt_step_size_m", "a positive step");
   require(min_inlier_ratio >= 0 && min_inlier_ratio <= 1, "min_inlier_ratio", "a ratio in [0, 1]");
+  native.validate();
 }
 
 RegistrationResult register_pair(Method method, const Cloud& source, const Cloud& target,
@@ -115,48 +166,35 @@ RegistrationResult register_pair(Method method, const Cloud& source, const Cloud
     return result;
   }
 
-  // Work about the target's centroid: PCL's float solvers (and the BFGS inside its GICP)
-  // lose accuracy far from the origin. T = C^-1 * T_c * C with C = translation(-centroid).
-  Eigen::Vector4d centroid = Eigen::Vector4d::Zero();
-  pcl::compute3DCentroid(target, centroid);
-  const Eigen::Isometry3d C = translation(-centroid.head<3>());
-  const Cloud::Ptr source_c = transformed(source, C);
-  const Cloud::Ptr target_c = transformed(target, C);
-  const Eigen::Matrix4f init_c = (C * T_target_source_init * C.inverse()).matrix().cast<float>();
-
-  detail::MethodOutput out;
   const auto start = std::chrono::steady_clock::now();
+  const auto elapsed_ms = [&] {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
+  Eigen::Isometry3d T = T_target_source_init;
   try {
-    switch (method) {
-      case Method::kIcp:
-        out = detail::align_icp(source_c, target_c, init_c, settings);
-        break;
-      case Method::kPointToPlaneIcp:
-        out = detail::align_point_to_plane_icp(source_c, target_c, init_c, settings);
-        break;
-      case Method::kNdt:
-        out = detail::align_ndt(source_c, target_c, init_c, settings);
-        break;
-      case Method::kGicp:
-        out = detail::align_gicp(source_c, target_c, init_c, settings);
-        break;
+    if (is_native(method)) {
+      const NativeObjective objective =
+          method == Method::kGicpNative ? NativeObjective::kGicp : NativeObjective::kPointToPlane;
+      const NativeOutput run =
+          align_native(objective, to_points(source), to_points(target), T_target_source_init, settings);
+      T = run.T_target_source;
+      result.iterations = run.iterations;
+      result.hessian = run.hessian;
+    } else {
+      const detail::MethodOutput out = run_pcl_centred(method, source, target, T_target_source_init, settings, T);
+      result.iterations = out.iterations;
+      if (!is_finite_rigid(Eigen::Isometry3d(out.T_target_source.cast<double>())) || !T.matrix().allFinite()) {
+        result.status = "non-finite or non-rigid transform";
+        result.time_ms = elapsed_ms();
+        return result;
+      }
     }
   } catch (const std::exception& e) {
     result.status = std::string("failed: ") + e.what();
-    result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    result.time_ms = elapsed_ms();
     return result;
   }
-  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  result.iterations = out.iterations;
-
-  Eigen::Isometry3d T_c(out.T_target_source.cast<double>());
-  // Re-orthonormalise: the float solve leaves a rotation slightly off SO(3).
-  T_c.linear() = Eigen::Quaterniond(T_c.linear()).normalized().toRotationMatrix();
-  const Eigen::Isometry3d T = C.inverse() * T_c * C;
-  if (!is_finite_rigid(Eigen::Isometry3d(out.T_target_source.cast<double>())) || !T.matrix().allFinite()) {
-    result.status = "non-finite or non-rigid transform";
-    return result;
-  }
+  result.time_ms = elapsed_ms();
   result.T_target_source = T;
 
   pcl::KdTreeFLANN<Point> tree;

@@ -86,7 +86,9 @@ TEST_P(MethodTest, DisjointCloudsAreNotConverged) {
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, MethodTest,
                          ::testing::Values(Case{Method::kIcp, 0.5, 0.05}, Case{Method::kPointToPlaneIcp, 0.1, 0.01},
-                                           Case{Method::kNdt, 0.5, 0.05}, Case{Method::kGicp, 0.1, 0.01}),
+                                           Case{Method::kNdt, 0.5, 0.05}, Case{Method::kGicp, 0.1, 0.01},
+                                           Case{Method::kGicpNative, 0.1, 0.01},
+                                           Case{Method::kPointToPlaneNative, 0.1, 0.01}),
                          [](const auto& info) { return to_string(info.param.method); });
 
 TEST(MethodNamesTest, RoundTrip) {

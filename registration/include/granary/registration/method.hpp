@@ -1,6 +1,7 @@
 // Pairwise rigid registration behind one interface: PCL ICP, point-to-plane ICP, NDT and GICP,
-// each returning the same result type. Convergence is judged from the result (finite transform,
-// enough inliers), never from PCL's hasConverged(), which is also true at the iteration cap.
+// and the native engine's GICP and point-to-plane ICP, each returning the same result type. Convergence is judged from
+// the result (finite transform, enough inliers), never from PCL's hasConverged(), which is also true at the iteration
+// cap.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -9,12 +10,15 @@
 #include <vector>
 
 #include "granary/registration/cloud.hpp"
+#include "granary/registration/native_settings.hpp"
+#include "granary/registration/se3.hpp"
 
 namespace granary::registration {
 
-enum class Method { kIcp, kPointToPlaneIcp, kNdt, kGicp };
+// The first four are PCL's, as in the paper; the last two are the native engine (native_engine.hpp).
+enum class Method { kIcp, kPointToPlaneIcp, kNdt, kGicp, kGicpNative, kPointToPlaneNative };
 
-std::string to_string(Method method);     // "icp", "p2plane_icp", "ndt", "gicp"
+std::string to_string(Method method);     // "icp", "p2plane_icp", "ndt", "gicp", "gicp_native", "p2plane_native"
 std::string display_name(Method method);  // "ICP", "Point-to-Plane ICP", ...
 std::optional<Method> method_from_string(const std::string& name);
 std::vector<Method> all_methods();
@@ -36,6 +40,7 @@ struct RegistrationSettings {
   double ndt_step_size_m = 0.1;
   double min_inlier_ratio = 0.3;  // below this share of source points within max correspondence
                                   // distance of the target, the result is not converged
+  NativeSettings native;          // gicp_native and p2plane_native only
 
   // Throws std::invalid_argument naming the field.
   void validate() const;
@@ -50,6 +55,9 @@ struct RegistrationResult {
   double inlier_rmse_m = 0.0;  // sqrt of fitness_m2
   double inlier_ratio = 0.0;   // share of source points within max correspondence distance
   double time_ms = 0.0;        // wall time of the method (including its normals/covariances)
+  // The native engine's Gauss-Newton Hessian at the solution (rotation-first tangent, right
+  // perturbation of T_target_source, se3.hpp), for bounds and degeneracy; none for PCL's methods.
+  std::optional<Matrix6d> hessian;
 };
 
 // Registers source onto target starting from T_target_source_init. Never throws for numerical

@@ -1,0 +1,32 @@
+// The native registration engine: GICP (Segal et al. 2009) and point-to-plane ICP solved by
+// Levenberg-Marquardt on SE(3) with analytic Jacobians, nanoflann neighbours and TBB loops whose
+// sums do not depend on the thread count. Works in double precision in the clouds' own frame.
+#pragma once
+
+#include <string>
+
+#include "granary/registration/kdtree.hpp"
+#include "granary/registration/method.hpp"
+#include "granary/registration/se3.hpp"
+
+namespace granary::registration {
+
+enum class NativeObjective { kGicp, kPointToPlane };
+
+struct NativeOutput {
+  Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();
+  int iterations = 0;
+  // Gauss-Newton Hessian sum_i w_i J_i^T M_i J_i at the solution, with the correspondences
+  // found there (rotation-first tangent, right perturbation of T_target_source).
+  Matrix6d hessian = Matrix6d::Zero();
+  std::size_t correspondences = 0;  // at the solution
+  bool stopped_on_update = false;   // the update fell below the epsilons (else the cap or no descent)
+};
+
+Points to_points(const Cloud& cloud);
+
+// Throws std::runtime_error when fewer than 6 correspondences remain: the pose is then unobservable.
+NativeOutput align_native(NativeObjective objective, const Points& source, const Points& target,
+                          const Eigen::Isometry3d& T_target_source_init, const RegistrationSettings& settings);
+
+}  // namespace granary::registration

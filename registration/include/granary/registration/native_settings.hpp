@@ -1,0 +1,39 @@
+// Settings of the native registration engine (gicp_native, p2plane_native): its robust kernel,
+// the neighbourhood of each point's covariance, and when it stops.
+#pragma once
+
+#include <string>
+
+namespace granary::registration {
+
+enum class RobustKernel { kNone, kHuber, kCauchy };
+std::string to_string(RobustKernel kernel);  // "none", "huber", "cauchy"
+
+// Which points shape a point's covariance (and so its normal). A 16-beam ring seen from a few
+// metres is a line: the k nearest of a ring point often lie on its own ring alone.
+enum class CovarianceNeighbourhood {
+  kNearestK,  // the k nearest points (k = gicp_covariance_k, or normal_k for normals)
+  kRadius,    // every point within covariance_radius_m, at least the k nearest
+};
+std::string to_string(CovarianceNeighbourhood neighbourhood);  // "k", "radius"
+
+struct NativeSettings {
+  RobustKernel kernel = RobustKernel::kNone;
+  // Where the kernel starts to down-weight: a Mahalanobis distance for GICP (unitless, since
+  // the regularised covariances have unit in-plane eigenvalues), metres for point-to-plane.
+  double kernel_width = 1.0;
+  CovarianceNeighbourhood neighbourhood = CovarianceNeighbourhood::kNearestK;
+  double covariance_radius_m = 0.5;
+  // Segal et al. 2009: each covariance's eigenvalues become (epsilon, 1, 1), a plane.
+  double plane_epsilon = 1e-3;
+  // Stop when an update turns less than this and moves less than that.
+  double rotation_epsilon_rad = 1e-6;
+  double translation_epsilon_m = 1e-6;
+  // A correspondence (source i, target j) counts only if i is also j's nearest source point.
+  bool reciprocal = false;
+
+  // Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+}  // namespace granary::registration

@@ -1,0 +1,21 @@
+// SE(3) for the native registration engine. The tangent order is rotation first,
+// delta = [omega; v] (as small_gicp), and perturbations act on the right: T * exp(delta).
+#pragma once
+
+#include <Eigen/Geometry>
+
+namespace granary::registration {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+// The cross-product matrix: hat(w) * x == w.cross(x).
+Eigen::Matrix3d hat(const Eigen::Vector3d& w);
+
+// exp of a rotation vector (radians).
+Eigen::Matrix3d so3_exp(const Eigen::Vector3d& omega_rad);
+
+// exp of a tangent vector [omega_rad; v_m], rotation first.
+Eigen::Isometry3d se3_exp(const Vector6d& delta);
+
+}  // namespace granary::registration

@@ -1,0 +1,203 @@
+#include "granary/registration/native_engine.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
+#include "chunked_sum.hpp"
+#include "granary/registration/native_factors.hpp"
+#include "granary/registration/point_covariances.hpp"
+
+namespace granary::registration {
+namespace {
+
+constexpr std::size_t kNoMatch = std::numeric_limits<std::size_t>::max();
+
+struct Correspondence {
+  std::size_t target = kNoMatch;
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();  // M of the cost r^T M r
+};
+
+struct Problem {
+  Problem(NativeObjective objective_, const Points& source_, const Points& target_, const RegistrationSettings& s)
+      : objective(objective_), source(source_), target(target_), settings(s), target_tree(target_) {
+    const int k = objective == NativeObjective::kGicp ? s.gicp_covariance_k : s.normal_k;
+    target_surfaces = estimate_surfaces(target, target_tree, k, s.native);
+    if (objective == NativeObjective::kGicp || s.native.reciprocal) source_tree = std::make_unique<KdTree>(source);
+    if (objective == NativeObjective::kGicp) source_surfaces = estimate_surfaces(source, *source_tree, k, s.native);
+  }
+  NativeObjective objective;
+  const Points& source;
+  const Points& target;
+  const RegistrationSettings& settings;
+  KdTree target_tree;
+  std::unique_ptr<KdTree> source_tree;
+  SurfaceModel source_surfaces;
+  SurfaceModel target_surfaces;
+};
+
+struct Linear {
+  Matrix6d H = Matrix6d::Zero();
+  Vector6d b = Vector6d::Zero();
+  double cost = 0.0;
+  std::size_t count = 0;
+  Linear& operator+=(const Linear& o) {
+    H += o.H;
+    b += o.b;
+    cost += o.cost;
+    count += o.count;
+    return *this;
+  }
+};
+
+// rho(e) and rho'(e) of a squared error e (Huber and Cauchy on sqrt(e), width k).
+double robust_cost(const NativeSettings& s, double e) {
+  const double k = s.kernel_width;
+  switch (s.kernel) {
+    case RobustKernel::kHuber:
+      return e <= k * k ? e : 2.0 * k * std::sqrt(e) - k * k;
+    case RobustKernel::kCauchy:
+      return k * k * std::log1p(e / (k * k));
+    case RobustKernel::kNone:
+      break;
+  }
+  return e;
+}
+
+double robust_weight(const NativeSettings& s, double e) {
+  const double k = s.kernel_width;
+  switch (s.kernel) {
+    case RobustKernel::kHuber:
+      return e <= k * k ? 1.0 : k / std::sqrt(e);
+    case RobustKernel::kCauchy:
+      return 1.0 / (1.0 + e / (k * k));
+    case RobustKernel::kNone:
+      break;
+  }
+  return 1.0;
+}
+
+Correspondence correspondence_of(const Problem& pb, const Eigen::Isometry3d& T, std::size_t i) {
+  Correspondence c;
+  std::size_t j = 0;
+  double sq_m2 = 0.0;
+  const double max_m = pb.settings.max_correspondence_distance_m;
+  if (!pb.target_tree.nearest(T * pb.source[i], j, sq_m2) || sq_m2 > max_m * max_m) return c;
+  if (pb.settings.native.reciprocal) {
+    std::size_t back = 0;
+    if (!pb.source_tree->nearest(T.inverse() * pb.target[j], back, sq_m2) || back != i) return c;
+  }
+  if (pb.objective == NativeObjective::kGicp) {
+    c.information = gicp_information(T.linear(), pb.source_surfaces.covariances[i], pb.target_surfaces.covariances[j]);
+  } else {
+    const Eigen::Vector3d& n = pb.target_surfaces.normals[j];
+    if (n.isZero()) return c;
+    c.information = n * n.transpose();
+  }
+  c.target = j;
+  return c;
+}
+
+std::vector<Correspondence> correspond(const Problem& pb, const Eigen::Isometry3d& T) {
+  std::vector<Correspondence> out(pb.source.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 64), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) out[i] = correspondence_of(pb, T, i);
+  });
+  return out;
+}
+
+Linear linearize(const Problem& pb, const Eigen::Isometry3d& T, const std::vector<Correspondence>& corr) {
+  return detail::chunked_sum<Linear>(corr.size(), [&](std::size_t i, Linear& sum) {
+    const Correspondence& c = corr[i];
+    if (c.target == kNoMatch) return;
+    const Eigen::Vector3d r = point_residual(T, pb.source[i], pb.target[c.target]);
+    const Eigen::Matrix<double, 3, 6> J = point_jacobian(T, pb.source[i]);
+    const double e = r.dot(c.information * r);
+    const double w = robust_weight(pb.settings.native, e);
+    const Eigen::Matrix<double, 6, 3> JtM = J.transpose() * c.information;
+    sum.H += w * JtM * J;
+    sum.b += w * JtM * r;
+    sum.cost += robust_cost(pb.settings.native, e);
+    ++sum.count;
+  });
+}
+
+double cost_at(const Problem& pb, const Eigen::Isometry3d& T, const std::vector<Correspondence>& corr) {
+  return detail::chunked_sum<double>(corr.size(), [&](std::size_t i, double& sum) {
+    const Correspondence& c = corr[i];
+    if (c.target == kNoMatch) return;
+    const Eigen::Vector3d r = point_residual(T, pb.source[i], pb.target[c.target]);
+    sum += robust_cost(pb.settings.native, r.dot(c.information * r));
+  });
+}
+
+struct Step {
+  std::vector<Correspondence> corr;
+  Linear lin;
+};
+
+Step linearize_here(const Problem& pb, const Eigen::Isometry3d& T) {
+  Step step;
+  step.corr = correspond(pb, T);
+  step.lin = linearize(pb, T, step.corr);
+  if (step.lin.count < 6) {
+    throw std::runtime_error(std::to_string(step.lin.count) + " correspondences within max_correspondence_distance_m");
+  }
+  return step;
+}
+
+bool small(const Vector6d& delta, const NativeSettings& s) {
+  return delta.head<3>().norm() < s.rotation_epsilon_rad && delta.tail<3>().norm() < s.translation_epsilon_m;
+}
+
+}  // namespace
+
+Points to_points(const Cloud& cloud) {
+  Points points;
+  points.reserve(cloud.size());
+  for (const auto& p : cloud) points.emplace_back(p.x, p.y, p.z);
+  return points;
+}
+
+NativeOutput align_native(NativeObjective objective, const Points& source, const Points& target,
+                          const Eigen::Isometry3d& T_target_source_init, const RegistrationSettings& settings) {
+  const Problem pb(objective, source, target, settings);
+  NativeOutput out;
+  Eigen::Isometry3d T = T_target_source_init;
+  double lambda = 1e-6;  // Levenberg-Marquardt damping, adapted per step
+  for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
+    const Step step = linearize_here(pb, T);
+    const Linear& lin = step.lin;
+    out.iterations = iteration + 1;
+    bool descended = false;
+    for (int attempt = 0; attempt < 10 && !descended; ++attempt) {
+      const Vector6d delta = (lin.H + lambda * Matrix6d::Identity()).ldlt().solve(-lin.b);
+      const Eigen::Isometry3d T_next = T * se3_exp(delta);
+      if (small(delta, settings.native)) {
+        T = T_next;
+        out.stopped_on_update = true;
+        break;
+      }
+      if (cost_at(pb, T_next, step.corr) <= lin.cost) {
+        T = T_next;
+        lambda = std::max(lambda / 10.0, 1e-12);
+        descended = true;
+      } else {
+        lambda *= 10.0;
+      }
+    }
+    if (!descended) break;  // converged on the update, or no step lowers the cost
+  }
+  const Linear at_solution = linearize_here(pb, T).lin;
+  out.T_target_source = T;
+  out.hessian = at_solution.H;
+  out.correspondences = at_solution.count;
+  return out;
+}
+
+}  // namespace granary::registration
