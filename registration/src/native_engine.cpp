@@ -28,13 +28,16 @@ struct Problem {
       : objective(objective_), source(source_), target(target_), settings(s), target_tree(target_) {
     const int k = objective == NativeObjective::kGicp ? s.gicp_covariance_k : s.normal_k;
     target_surfaces = estimate_surfaces(target, target_tree, k, s.native);
-    if (objective == NativeObjective::kGicp || s.native.reciprocal) source_tree = std::make_unique<KdTree>(source);
+    // As PCL's: point-to-plane ICP checks reciprocity by reciprocal_correspondences, GICP by native.reciprocal.
+    reciprocal = objective == NativeObjective::kPointToPlane ? s.reciprocal_correspondences : s.native.reciprocal;
+    if (objective == NativeObjective::kGicp || reciprocal) source_tree = std::make_unique<KdTree>(source);
     if (objective == NativeObjective::kGicp) source_surfaces = estimate_surfaces(source, *source_tree, k, s.native);
   }
   NativeObjective objective;
   const Points& source;
   const Points& target;
   const RegistrationSettings& settings;
+  bool reciprocal = false;
   KdTree target_tree;
   std::unique_ptr<KdTree> source_tree;
   SurfaceModel source_surfaces;
@@ -88,7 +91,7 @@ Correspondence correspondence_of(const Problem& pb, const Eigen::Isometry3d& T, 
   double sq_m2 = 0.0;
   const double max_m = pb.settings.max_correspondence_distance_m;
   if (!pb.target_tree.nearest(T * pb.source[i], j, sq_m2) || sq_m2 > max_m * max_m) return c;
-  if (pb.settings.native.reciprocal) {
+  if (pb.reciprocal) {
     std::size_t back = 0;
     if (!pb.source_tree->nearest(T.inverse() * pb.target[j], back, sq_m2) || back != i) return c;
   }

@@ -33,7 +33,8 @@ SurfaceModel estimate_surfaces(const Points& points, const KdTree& tree, int k, 
       mean /= static_cast<double>(near.size());
       Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
       for (std::size_t j : near) covariance += (points[j] - mean) * (points[j] - mean).transpose();
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+      eigen.computeDirect(covariance);
       const Eigen::Matrix3d U = eigen.eigenvectors();  // eigenvalues ascending: U.col(0) is the normal
       const Eigen::Vector3d plane(settings.plane_epsilon, 1.0, 1.0);
       model.covariances[i] = U * plane.asDiagonal() * U.transpose();

@@ -73,7 +73,9 @@ RoomPair room_pair() {
 
 TEST_P(NativeObjectiveTest, RecoversAKnownTransformOnPlanes) {
   const RoomPair pair = room_pair();
-  const NativeOutput out = align_native(GetParam(), pair.source, pair.target, Eigen::Isometry3d::Identity(), {});
+  RegistrationSettings settings;
+  settings.reciprocal_correspondences = false;  // every source point within reach counts (p2plane)
+  const NativeOutput out = align_native(GetParam(), pair.source, pair.target, Eigen::Isometry3d::Identity(), settings);
   const Eigen::Isometry3d E = pair.T_target_source.inverse() * out.T_target_source;
   EXPECT_LT(core::rad_to_deg(core::rotation_angle(E.linear())), 0.05);
   EXPECT_LT(E.translation().norm(), 0.005);
@@ -111,6 +113,7 @@ TEST_P(NativeObjectiveTest, RobustKernelsAndReciprocityStillRecoverTheTransform)
     settings.native.kernel = kernel;
     settings.native.kernel_width = GetParam() == NativeObjective::kGicp ? 1.0 : 0.05;
     settings.native.reciprocal = kernel == RobustKernel::kCauchy;
+    settings.reciprocal_correspondences = kernel == RobustKernel::kCauchy;
     const NativeOutput out =
         align_native(GetParam(), pair.source, pair.target, Eigen::Isometry3d::Identity(), settings);
     const Eigen::Isometry3d E = pair.T_target_source.inverse() * out.T_target_source;

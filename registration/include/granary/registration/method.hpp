@@ -29,7 +29,7 @@ struct RegistrationSettings {
   int max_iterations = 50;                     // paper
   double transformation_epsilon = 1e-10;       // paper
   double euclidean_fitness_epsilon = 0.01;     // paper (relative MSE change for PCL's ICP)
-  bool reciprocal_correspondences = true;      // paper; used by ICP and point-to-plane ICP
+  bool reciprocal_correspondences = true;      // paper; used by ICP and both point-to-plane ICPs
   int normal_k = 30;                           // paper's k; normals of point-to-plane ICP
   int gicp_covariance_k = 30;                  // the paper's k; PCL's default of 20 takes the neighbours of a
                                                // sparse LiDAR's points from one scan ring, a line, and biases GICP

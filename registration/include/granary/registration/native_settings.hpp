@@ -29,7 +29,9 @@ struct NativeSettings {
   // Stop when an update turns less than this and moves less than that.
   double rotation_epsilon_rad = 1e-6;
   double translation_epsilon_m = 1e-6;
-  // A correspondence (source i, target j) counts only if i is also j's nearest source point.
+  // gicp_native: a correspondence (source i, target j) counts only if i is also j's nearest
+  // source point (off, as PCL's GICP). p2plane_native follows reciprocal_correspondences, as
+  // PCL's point-to-plane ICP does.
   bool reciprocal = false;
 
   // Throws std::invalid_argument naming the field.
