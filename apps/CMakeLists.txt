@@ -8,8 +8,9 @@ add_executable(granary
   cmd_evaluate.cpp
   cmd_scene.cpp
   cloud_argument.cpp
+  thread_option.cpp
 )
-target_link_libraries(granary PRIVATE granary_studies CLI11::CLI11)
+target_link_libraries(granary PRIVATE granary_studies CLI11::CLI11 TBB::tbb)
 granary_target_options(granary)
 # The executable sits at the top of build/, where the scripts and README expect it.
 set_target_properties(granary PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -14,6 +14,7 @@
 #include "granary/experiment/cloud_registration.hpp"
 #include "granary/experiment/extrinsics.hpp"
 #include "granary/experiment/pipeline_config.hpp"
+#include "thread_option.hpp"
 
 namespace granary::apps {
 namespace {
@@ -25,9 +26,11 @@ struct RegisterOptions {
   std::string out = "granary-register";
   std::vector<double> velocity_mps;  // empty: not moving
   double yaw_rate_deg_s = 0.0;
+  int threads = 0;
 };
 
 int run(const RegisterOptions& options) {
+  const auto thread_limit = limit_threads(options.threads);
   std::vector<experiment::CloudInput> clouds;
   for (const auto& arg : options.clouds) clouds.push_back(parse_cloud_argument(arg));
   std::optional<experiment::Extrinsics> initial;
@@ -71,6 +74,7 @@ Command add_register_command(CLI::App& app) {
   cmd->add_option("--yaw-rate-deg-s", options->yaw_rate_deg_s,
                   "the robot's yaw rate during the scans (deg/s): deskew every scan first");
   cmd->add_option("--out", options->out, "output directory")->capture_default_str();
+  add_threads_option(cmd, options->threads);
   return {cmd, [options] { return run(*options); }};
 }
 

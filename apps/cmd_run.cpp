@@ -9,6 +9,7 @@
 #include "granary/experiment/experiment.hpp"
 #include "granary/experiment/experiment_runner.hpp"
 #include "granary/experiment/report.hpp"
+#include "thread_option.hpp"
 
 namespace granary::apps {
 namespace {
@@ -17,9 +18,11 @@ struct RunOptions {
   std::string experiment;
   std::string out = "granary-out";
   std::optional<std::uint64_t> seed;
+  int threads = 0;
 };
 
 int run(const RunOptions& options) {
+  const auto thread_limit = limit_threads(options.threads);
   experiment::ExperimentConfig config =
       options.experiment.empty()
           ? experiment::parse_experiment(experiment::default_experiment_yaml(), "<built-in default>")
@@ -46,6 +49,7 @@ Command add_run_command(CLI::App& app) {
                   "experiment YAML (default: the built-in experiments/default.yaml)");
   cmd->add_option("--out", options->out, "output directory")->capture_default_str();
   cmd->add_option("--seed", options->seed, "override the experiment's seed");
+  add_threads_option(cmd, options->threads);
   return {cmd, [options] { return run(*options); }};
 }
 

@@ -18,12 +18,13 @@ struct Command {
   std::function<int()> run;  // called after parsing when `parser` was chosen; returns the exit code
 };
 
-// `granary run [EXPERIMENT.yaml] [--out DIR] [--seed N]`
+// `granary run [EXPERIMENT.yaml] [--out DIR] [--seed N] [--threads N]`
 Command add_run_command(CLI::App& app);
 // `granary simulate EXPERIMENT.yaml --out DIR [--seed N]`
 Command add_simulate_command(CLI::App& app);
 
-// `granary register --cloud NAME=FILE ... [--init EXTRINSICS.yaml] [--config PIPELINE.yaml] --out DIR`
+// `granary register --cloud NAME=FILE ... [--init EXTRINSICS.yaml] [--config PIPELINE.yaml] --out DIR
+//                   [--threads N]`
 Command add_register_command(CLI::App& app);
 
 // `granary sweep SPEC.yaml --out DIR [--jobs N] [--shard I/N] [--resume] [--quiet]`,

@@ -42,7 +42,8 @@ initial_error:                 # the "mechanical measurement": truth perturbed i
 pipeline:                      # defaults: the paper's parameter table
   reference: auto              # the star's centre: auto (the sensor overlapping the most others,
                                # the paper's finding), by-density, or a sensor's name
-  methods: [icp, p2plane_icp, ndt, gicp]
+  methods: [icp, p2plane_icp, ndt, gicp, gicp_native, p2plane_native]   # the paper's four (PCL),
+                               # then the native engine's GICP and point-to-plane ICP (docs/registration.md)
   primary_method: gicp         # the method whose estimate goes to extrinsics_est.yaml
   voxel_leaf_m: 0.1
   min_points: 100              # per cloud of a pair after crop and downsampling, else an error

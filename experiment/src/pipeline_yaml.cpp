@@ -12,6 +12,31 @@ namespace granary::experiment {
 namespace detail {
 namespace {
 
+// The native engine's fields (registration.native: docs/registration.md).
+void read_native(core::MapReader& r, registration::NativeSettings& s) {
+  const std::string kernel = r.text("kernel", registration::to_string(s.kernel));
+  if (kernel == "none")
+    s.kernel = registration::RobustKernel::kNone;
+  else if (kernel == "huber")
+    s.kernel = registration::RobustKernel::kHuber;
+  else if (kernel == "cauchy")
+    s.kernel = registration::RobustKernel::kCauchy;
+  else
+    r.fail("kernel", "expected none, huber or cauchy, got '" + kernel + "'");
+  s.kernel_width = r.positive("kernel_width", s.kernel_width);
+  const std::string neighbourhood = r.text("neighbourhood", registration::to_string(s.neighbourhood));
+  if (neighbourhood == "k")
+    s.neighbourhood = registration::CovarianceNeighbourhood::kNearestK;
+  else if (neighbourhood == "radius")
+    s.neighbourhood = registration::CovarianceNeighbourhood::kRadius;
+  else
+    r.fail("neighbourhood", "expected k or radius, got '" + neighbourhood + "'");
+  s.covariance_radius_m = r.positive("covariance_radius_m", s.covariance_radius_m);
+  s.plane_epsilon = r.positive("plane_epsilon", s.plane_epsilon);
+  s.reciprocal = r.boolean("reciprocal", s.reciprocal);
+  core::validated(r, [&] { s.validate(); });
+}
+
 void read_registration(core::MapReader& r, registration::RegistrationSettings& s) {
   s.max_correspondence_distance_m = r.positive("max_correspondence_distance_m", s.max_correspondence_distance_m);
   s.max_iterations = r.integer("max_iterations", s.max_iterations, 1);
@@ -23,6 +48,9 @@ void read_registration(core::MapReader& r, registration::RegistrationSettings& s
   s.ndt_resolution_m = r.positive("ndt_resolution_m", s.ndt_resolution_m);
   s.ndt_step_size_m = r.positive("ndt_step_size_m", s.ndt_step_size_m);
   s.min_inlier_ratio = r.non_negative("min_inlier_ratio", s.min_inlier_ratio);
+  core::MapReader native = core::child_map(r, "native");
+  read_native(native, s.native);
+  native.reject_unknown();
   core::validated(r, [&] { s.validate(); });
 }
 

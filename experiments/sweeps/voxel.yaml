@@ -1,4 +1,5 @@
-# Voxel size: how the downsampling leaf changes accuracy and time, for every method.
+# Voxel size: how the downsampling leaf changes accuracy and time (gicp_native, the default of
+# studies of the built-in experiment; name pipeline.methods in overrides for others).
 name: voxel
 experiment: default
 seeds: 3

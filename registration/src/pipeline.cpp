@@ -4,6 +4,8 @@
 #include <map>
 #include <numeric>
 
+#include <tbb/parallel_for.h>
+
 namespace granary::registration {
 namespace {
 
@@ -149,31 +151,41 @@ StarResult register_star(const std::vector<SensorCloud>& sensors, const Pipeline
   for (Method m : settings.methods) T_base_est[m][reference.name] = reference.T_base_sensor_init;
 
   for (const TreeEdge& edge : star.edges) {
-    const SensorCloud& source = sensor_named(sensors, edge.source);
-    const SensorCloud& target = sensor_named(sensors, edge.target);
-    PreparedPair pair =
-        prepare_pair(source, target, settings, footprint_of.at(source.name), footprint_of.at(target.name));
-    for (Method m : settings.methods) {
+    star.pairs.push_back(prepare_pair(sensor_named(sensors, edge.source), sensor_named(sensors, edge.target), settings,
+                                      footprint_of.at(edge.source), footprint_of.at(edge.target)));
+  }
+  // Every pair and method is independent: run them at once, each into its own slot.
+  const std::size_t methods = settings.methods.size();
+  std::vector<RegistrationResult> results(star.edges.size() * methods);
+  tbb::parallel_for(std::size_t{0}, results.size(), [&](std::size_t k) {
+    const PreparedPair& pair = star.pairs[k / methods];
+    results[k] = register_pair(settings.methods[k % methods], *pair.source_base, *pair.target_base,
+                               Eigen::Isometry3d::Identity(), settings.registration);
+  });
+
+  for (std::size_t e = 0; e < star.edges.size(); ++e) {
+    const SensorCloud& source = sensor_named(sensors, star.edges[e].source);
+    const SensorCloud& target = sensor_named(sensors, star.edges[e].target);
+    const PreparedPair& pair = star.pairs[e];
+    for (std::size_t m = 0; m < methods; ++m) {
       PairRegistration reg;
       reg.source = source.name;
       reg.target = target.name;
-      reg.method = m;
+      reg.method = settings.methods[m];
       reg.reference = reference.name;
       reg.source_points = pair.source_base->size();
       reg.target_points = pair.target_base->size();
-      reg.result =
-          register_pair(m, *pair.source_base, *pair.target_base, Eigen::Isometry3d::Identity(), settings.registration);
+      reg.result = results[e * methods + m];
       // The method ran on the pair's base-frame clouds: its transform maps source_base onto
       // target_base, and through both initial extrinsics it is the sensor-frame pose.
       reg.T_target_base_source_base = reg.result.T_target_source;
       reg.T_target_source =
           target.T_base_sensor_init.inverse() * reg.T_target_base_source_base * source.T_base_sensor_init;
-      reg.T_base_source = T_base_est[m].at(target.name) * reg.T_target_source;
+      reg.T_base_source = T_base_est[reg.method].at(target.name) * reg.T_target_source;
       reg.T_reference_source = reference.T_base_sensor_init.inverse() * reg.T_base_source;
-      T_base_est[m][source.name] = reg.T_base_source;
+      T_base_est[reg.method][source.name] = reg.T_base_source;
       star.registrations.push_back(reg);
     }
-    star.pairs.push_back(std::move(pair));
   }
   return star;
 }

@@ -105,9 +105,20 @@ std::string read_experiment_text(core::MapReader& r, const std::string& base_dir
   return text.str();
 }
 
-// The experiment every trial starts from: `overrides` applied to the experiment's text.
-std::string with_overrides(core::MapReader& r, const std::string& experiment_text) {
+bool names_methods(const YAML::Node& overrides) {
+  return overrides.IsMap() && overrides["pipeline"] && overrides["pipeline"].IsMap() &&
+         overrides["pipeline"]["methods"];
+}
+
+// The experiment every trial starts from: `overrides` applied to the experiment's text. Studies
+// of the built-in default run the native GICP alone unless the overrides name the methods:
+// thousands of trials of all six methods cost the paper's PCL methods' time for little.
+std::string with_overrides(core::MapReader& r, const std::string& experiment_text, bool built_in_default) {
   YAML::Node base = YAML::Load(experiment_text);
+  if (built_in_default && !(r.has("overrides") && names_methods(r.node("overrides")))) {
+    base["pipeline"]["methods"] = YAML::Load("[gicp_native]");
+    base["pipeline"]["primary_method"] = "gicp_native";
+  }
   if (r.has("overrides")) {
     const YAML::Node o = r.node("overrides");
     if (!o.IsMap()) r.fail("overrides", "expected a map of experiment fields");
@@ -267,7 +278,7 @@ SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& sour
     core::MapReader r(source, root, "");
     spec.name = r.text("name", std::filesystem::path(source).stem().string());
     const std::string experiment_text = read_experiment_text(r, base_dir);
-    spec.base_yaml = with_overrides(r, experiment_text);
+    spec.base_yaml = with_overrides(r, experiment_text, r.text("experiment", "default") == "default");
     spec.seeds = read_seeds(r);
     read_cells(r, spec);
     r.reject_unknown();

@@ -1,6 +1,9 @@
 // The command line as a user meets it: exit codes, one-line errors, nothing written on bad input.
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <vector>
+
 #include "cli_fixture.hpp"
 
 namespace {
@@ -63,6 +66,38 @@ TEST_F(CliTest, RunWritesTheReportTheCloudsAndTheExtrinsics) {
   const auto report = nlohmann::json::parse(slurp(dir / "out" / "report.json"));
   EXPECT_EQ(report["seed"], 4);  // --seed overrides the file
   EXPECT_EQ(report["results"].size(), 4u);
+}
+
+// PCL's methods give the same numbers on any thread count, the native engine's within 1e-9.
+TEST_F(CliTest, RunResultsDoNotDependOnTheThreadCount) {
+  write("threads.yaml", "pipeline:\n  methods: [gicp, gicp_native, p2plane_native]\n");
+  std::vector<nlohmann::json> results;
+  for (const char* threads : {"1", "2"}) {
+    const fs::path out = dir / (std::string("out") + threads);
+    const Outcome r =
+        granary("run " + (dir / "threads.yaml").string() + " --out " + out.string() + " --threads " + threads);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    results.push_back(nlohmann::json::parse(slurp(out / "report.json"))["results"]);
+  }
+  ASSERT_EQ(results[0].size(), 6u);
+  ASSERT_EQ(results[0].size(), results[1].size());
+  for (std::size_t i = 0; i < results[0].size(); ++i) {
+    const auto& one = results[0][i];
+    const auto& two = results[1][i];
+    const double tolerance = one["method"] == "gicp" ? 0.0 : 1e-9;
+    for (const char* field : {"rotation_error_deg", "translation_error_m", "point_to_plane_error_m"}) {
+      EXPECT_LE(std::abs(one[field].get<double>() - two[field].get<double>()), tolerance)
+          << one["method"] << " " << one["sensor"] << " " << field;
+    }
+  }
+}
+
+TEST_F(CliTest, NegativeThreadsIsOneLineAndExitTwo) {
+  const Outcome r = granary("run --threads -1 --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("--threads"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 TEST_F(CliTest, SimulateWritesCloudsAndBothExtrinsics) {

@@ -39,7 +39,7 @@ TEST_P(DefaultExperimentTest, GicpRecoversEveryExtrinsicAndBeatsIcp) {
 
   const nlohmann::json report = report_json(o);
   EXPECT_EQ(report["reference"], "top");
-  ASSERT_EQ(report["results"].size(), 8u);
+  ASSERT_EQ(report["results"].size(), 2 * config.pipeline.methods.size());
   for (const auto& r : report["results"]) {
     for (const char* field :
          {"sensor", "target", "pair_kind", "method", "converged", "rotation_error_deg", "translation_error_m",

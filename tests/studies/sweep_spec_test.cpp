@@ -68,6 +68,19 @@ TEST(SweepSpecTest, DefaultsAreOneBaseCellSeedOneAndTheSourceFileName) {
   EXPECT_EQ(parsed("seeds: 3\n").seeds, (std::vector<std::uint64_t>{1, 2, 3}));
 }
 
+TEST(SweepSpecTest, StudiesOfTheDefaultRunGicpNativeUnlessTheyNameTheirMethods) {
+  const SweepSpec plain = parse_sweep_spec("experiment: default\n", "studies/plain.yaml", "studies");
+  for (const SweepTrial& t : plain.trials()) {
+    EXPECT_EQ(t.config.pipeline.methods, std::vector<registration::Method>{registration::Method::kGicpNative});
+    EXPECT_EQ(t.config.primary_method, registration::Method::kGicpNative);
+  }
+  const SweepSpec named = parsed("overrides:\n  pipeline: {methods: [gicp]}\n");
+  for (const SweepTrial& t : named.trials()) {
+    EXPECT_EQ(t.config.pipeline.methods, std::vector<registration::Method>{registration::Method::kGicp});
+    EXPECT_EQ(t.config.primary_method, registration::Method::kGicp);
+  }
+}
+
 TEST(SweepSpecTest, OverridesChangeEveryTrialAndKeepTheRest) {
   const SweepSpec spec = parsed(
       "overrides:\n  pipeline: {methods: [gicp], registration: {max_iterations: 7}}\n"
@@ -187,7 +200,8 @@ TEST(SweepSpecTest, AMalformedValueIsRejectedNamingSpecCellAndField) {
       error_of("grid:\n  pipeline.voxel_leaf_m: [0.1, -1]\n"),
       "spec.yaml (cell 1: pipeline.voxel_leaf_m=-1): pipeline.voxel_leaf_m: expected a positive number, got '-1'");
   EXPECT_EQ(error_of("overrides: {pipeline: {methods: [gcip]}}\n"),
-            "spec.yaml (cell 0: (base)): pipeline.methods[0]: expected one of icp, p2plane_icp, ndt, gicp, got 'gcip'");
+            "spec.yaml (cell 0: (base)): pipeline.methods[0]: expected one of icp, p2plane_icp, ndt, gicp, "
+            "gicp_native, p2plane_native, got 'gcip'");
 }
 
 TEST(SweepSpecTest, AMalformedSpecIsRejectedNamingTheField) {
