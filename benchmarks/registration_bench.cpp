@@ -1,51 +1,132 @@
-// Registration speed per method on the default experiment's two pairs (after crop and
-// downsampling), the figure the paper's time column reports.
+// Registration speed and truth error, PCL's methods against the native engine's, on the same
+// clouds and thread count: the default experiment's two pairs (after crop and downsampling) and
+// an OS1-64 scan of the default scene against a second robot pose (0.1 m voxels).
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
 
+#include <map>
+
+#include "granary/core/pose.hpp"
 #include "granary/experiment/experiment.hpp"
 #include "granary/experiment/experiment_runner.hpp"
+#include "granary/registration/preprocess.hpp"
+#include "granary/scenes/scene_spec.hpp"
+#include "granary/sim/embree_scene.hpp"
+#include "granary/sim/lidar_catalogue.hpp"
+#include "granary/sim/lidar_simulator.hpp"
 
 namespace {
 
 using namespace granary;
+using registration::Method;
 
-const experiment::ExperimentOutcome& outcome() {
-  static const experiment::ExperimentOutcome o = [] {
-    experiment::ExperimentConfig c = experiment::default_experiment();
-    c.pipeline.methods = {registration::Method::kGicp};
-    return experiment::run_experiment(c);
-  }();
-  return o;
+struct BenchPair {
+  registration::Cloud::Ptr source, target;
+  Eigen::Isometry3d T_target_source_gt = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_target_source_init = Eigen::Isometry3d::Identity();
+  std::size_t raw_points = 0;  // the source before downsampling
+};
+
+// The default experiment's pairs in the base frame, started from the initial extrinsics.
+void add_default_pairs(std::map<std::string, BenchPair>& pairs) {
+  experiment::ExperimentConfig c = experiment::default_experiment();
+  c.pipeline.methods = {Method::kGicp};
+  c.primary_method = Method::kGicp;
+  const experiment::ExperimentOutcome o = experiment::run_experiment(c);
+  for (const auto& p : o.star.pairs) {
+    for (const auto& row : o.rows) {
+      if (row.registration.source != p.source) continue;
+      BenchPair b{p.source_base, p.target_base};
+      b.T_target_source_gt = o.sensor(p.target).T_base_sensor_init * row.T_target_source_gt *
+                             o.sensor(p.source).T_base_sensor_init.inverse();
+      b.raw_points = p.source_cropped_base->size();
+      pairs[p.source] = b;
+    }
+  }
 }
 
-void BM_Register(benchmark::State& state, registration::Method method, const std::string& source) {
-  const registration::PreparedPair* pair = nullptr;
-  for (const auto& p : outcome().star.pairs) {
-    if (p.source == source) pair = &p;
-  }
-  const registration::RegistrationSettings settings = outcome().config.pipeline.registration;
+registration::Cloud::Ptr xyz_of(const core::Scan& scan) {
+  auto cloud = pcl::make_shared<registration::Cloud>();
+  for (const auto& p : scan) cloud->push_back(registration::Point(p.x, p.y, p.z));
+  return cloud;
+}
+
+// An OS1-64 on the robot's top mount, scanning from the default pose and from one 0.4 m ahead,
+// 0.2 m left, turned 3 deg; registered from identity (the odometry-free case).
+void add_os1_pair(std::map<std::string, BenchPair>& pairs) {
+  const experiment::ExperimentConfig c = experiment::default_experiment();
+  const scenes::Scene scene = scenes::build_scene(c.scene);
+  const sim::RayCaster caster{scene};
+  const Eigen::Isometry3d T_base_sensor = core::make_pose({0.0, 0.0, 1.9}, {0.0, 0.0, 0.0});
+  const Eigen::Isometry3d T_world_target = c.T_world_base * T_base_sensor;
+  const Eigen::Isometry3d T_world_source =
+      c.T_world_base * core::make_pose({0.4, 0.2, 0.0}, {0.0, 0.0, core::deg_to_rad(3.0)}) * T_base_sensor;
+  sim::ScanRequest request;
+  request.model = *sim::lidar_model_by_name("os1_64");
+  request.T_world_sensor = T_world_target;
+  request.noise_seed = 1;
+  const auto target = xyz_of(sim::simulate_scan(caster, scene, request));
+  request.T_world_sensor = T_world_source;
+  request.noise_seed = 2;
+  const auto source = xyz_of(sim::simulate_scan(caster, scene, request));
+  BenchPair b{registration::voxel_downsample(*source, 0.1), registration::voxel_downsample(*target, 0.1)};
+  b.T_target_source_gt = T_world_target.inverse() * T_world_source;
+  b.raw_points = source->size();
+  pairs["os1_64"] = b;
+}
+
+const std::map<std::string, BenchPair>& bench_pairs() {
+  static const std::map<std::string, BenchPair> pairs = [] {
+    std::map<std::string, BenchPair> p;
+    add_default_pairs(p);
+    add_os1_pair(p);
+    return p;
+  }();
+  return pairs;
+}
+
+// state.range(0): the thread count TBB may use.
+void BM_Register(benchmark::State& state, Method method, const std::string& name) {
+  const BenchPair& pair = bench_pairs().at(name);
+  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                                    static_cast<std::size_t>(state.range(0)));
+  const registration::RegistrationSettings settings;
+  registration::RegistrationResult r;
   for (auto _ : state) {
-    const auto r = registration::register_pair(method, *pair->source_base, *pair->target_base,
-                                               Eigen::Isometry3d::Identity(), settings);
+    r = registration::register_pair(method, *pair.source, *pair.target, pair.T_target_source_init, settings);
     benchmark::DoNotOptimize(r.T_target_source);
   }
-  state.counters["source_points"] = static_cast<double>(pair->source_base->size());
-  state.counters["target_points"] = static_cast<double>(pair->target_base->size());
+  const Eigen::Isometry3d E = pair.T_target_source_gt.inverse() * r.T_target_source;
+  state.counters["rot_err_deg"] = core::rad_to_deg(core::rotation_angle(E.linear()));
+  state.counters["trans_err_m"] = E.translation().norm();
+  state.counters["converged"] = r.converged ? 1.0 : 0.0;
+  state.counters["source_points"] = static_cast<double>(pair.source->size());
+  state.counters["raw_points"] = static_cast<double>(pair.raw_points);
 }
 
 }  // namespace
 
-#define GRANARY_REGISTER_BENCH(method, tag)                                                       \
-  BENCHMARK_CAPTURE(BM_Register, tag##_front, registration::Method::method, std::string("front")) \
-      ->Unit(benchmark::kMillisecond)                                                             \
-      ->UseRealTime();                                                                            \
-  BENCHMARK_CAPTURE(BM_Register, tag##_rear, registration::Method::method, std::string("rear"))   \
-      ->Unit(benchmark::kMillisecond)                                                             \
+#define GRANARY_REGISTER_BENCH(method, tag, pair)                                  \
+  BENCHMARK_CAPTURE(BM_Register, tag##_##pair, Method::method, std::string(#pair)) \
+      ->ArgName("threads")                                                         \
+      ->Arg(1)                                                                     \
+      ->Arg(2)                                                                     \
+      ->Unit(benchmark::kMillisecond)                                              \
       ->UseRealTime();
 
-GRANARY_REGISTER_BENCH(kIcp, icp)
-GRANARY_REGISTER_BENCH(kPointToPlaneIcp, p2plane_icp)
-GRANARY_REGISTER_BENCH(kNdt, ndt)
-GRANARY_REGISTER_BENCH(kGicp, gicp)
+#define GRANARY_REGISTER_PAIRS(method, tag)  \
+  GRANARY_REGISTER_BENCH(method, tag, front) \
+  GRANARY_REGISTER_BENCH(method, tag, rear)  \
+  GRANARY_REGISTER_BENCH(method, tag, os1_64)
+
+GRANARY_REGISTER_PAIRS(kGicp, gicp)
+GRANARY_REGISTER_PAIRS(kGicpNative, gicp_native)
+GRANARY_REGISTER_PAIRS(kPointToPlaneIcp, p2plane_icp)
+GRANARY_REGISTER_PAIRS(kPointToPlaneNative, p2plane_native)
+// PCL's ICP and NDT, single-threaded, on the default pairs only: the paper's time column.
+GRANARY_REGISTER_BENCH(kIcp, icp, front)
+GRANARY_REGISTER_BENCH(kIcp, icp, rear)
+GRANARY_REGISTER_BENCH(kNdt, ndt, front)
+GRANARY_REGISTER_BENCH(kNdt, ndt, rear)
 
 BENCHMARK_MAIN();

@@ -1,8 +1,9 @@
-// Study throughput: trials per second of the voxel study (GICP, the voxel leaves of
-// experiments/sweeps/voxel.yaml from 0.1 m up, one seed) at 1 and 2 jobs.
+// Study throughput: trials per second of the voxel study (PCL's GICP or the native one, the voxel
+// leaves of experiments/sweeps/voxel.yaml from 0.1 m up, one seed) at 1 and 2 jobs.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <string>
 
 #include "granary/studies/sweep.hpp"
 
@@ -10,11 +11,13 @@ namespace {
 
 using namespace granary;
 
-void BM_VoxelStudy(benchmark::State& state) {
-  const studies::SweepSpec spec = studies::parse_sweep_spec(
-      "name: voxel-bench\nexperiment: default\noverrides:\n  pipeline: {methods: [gicp]}\nseeds: 1\n"
-      "grid:\n  pipeline.voxel_leaf_m: [0.1, 0.2, 0.3, 0.5]\n",
-      "<sweep_bench>", ".");
+void BM_VoxelStudy(benchmark::State& state, const std::string& method) {
+  const studies::SweepSpec spec =
+      studies::parse_sweep_spec("name: voxel-bench\nexperiment: default\noverrides:\n  pipeline: {methods: [" + method +
+                                    "], primary_method: " + method +
+                                    "}\nseeds: 1\n"
+                                    "grid:\n  pipeline.voxel_leaf_m: [0.1, 0.2, 0.3, 0.5]\n",
+                                "<sweep_bench>", ".");
   const std::size_t trials = spec.trials().size();
   studies::SweepOptions options;
   options.jobs = static_cast<int>(state.range(0));
@@ -34,6 +37,16 @@ void BM_VoxelStudy(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_VoxelStudy)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+#define GRANARY_VOXEL_STUDY(method)                              \
+  BENCHMARK_CAPTURE(BM_VoxelStudy, method, std::string(#method)) \
+      ->ArgName("jobs")                                          \
+      ->Arg(1)                                                   \
+      ->Arg(2)                                                   \
+      ->Unit(benchmark::kSecond)                                 \
+      ->UseRealTime()                                            \
+      ->Iterations(1);
+
+GRANARY_VOXEL_STUDY(gicp)
+GRANARY_VOXEL_STUDY(gicp_native)
 
 BENCHMARK_MAIN();

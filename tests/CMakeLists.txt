@@ -59,7 +59,8 @@ granary_test_binary(experiment_tests granary_experiment
   experiment/preset_experiment_test.cpp
   experiment/method_ordering_test.cpp
   experiment/motion_experiment_test.cpp
-  experiment/overlap_test.cpp)
+  experiment/overlap_test.cpp
+  experiment/native_gicp_test.cpp)
 granary_test_binary(studies_tests granary_studies
   studies/sweep_spec_test.cpp
   studies/sweep_runner_test.cpp
