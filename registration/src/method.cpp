@@ -124,7 +124,7 @@ std::string display_name(Method method) {
     case Method::kGicpNative:
       return "GICP (native)";
     case Method::kPointToPlaneNative:
-      return "Point-to-Plane ICP (native)";
+      return "P2Pl ICP (native)";
   }
   return "unknown";
 }
