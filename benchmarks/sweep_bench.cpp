@@ -1,6 +1,6 @@
-// Study throughput: trials per second of the voxel study (GICP, the voxel leaves of
-// experiments/sweeps/voxel.yaml from 0.1 m up, one seed) at 1 and 2 jobs, with every metric
-// (a spec without `evaluation:`) and with the pose errors only (`evaluation: [pose]`).
+// Study throughput: trials per second of the voxel study (PCL's GICP or the native one, the voxel
+// leaves of experiments/sweeps/voxel.yaml from 0.1 m up, one seed) at 1 and 2 jobs, with every
+// metric (a spec without `evaluation:`) and with the pose errors only (`evaluation: [pose]`).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -12,12 +12,12 @@ namespace {
 
 using namespace granary;
 
-void BM_VoxelStudy(benchmark::State& state) {
+void BM_VoxelStudy(benchmark::State& state, const std::string& method) {
   const bool pose_only = state.range(1) != 0;
-  const std::string text =
-      "name: voxel-bench\nexperiment: default\noverrides:\n  pipeline: {methods: [gicp]}\nseeds: 1\n"
-      "grid:\n  pipeline.voxel_leaf_m: [0.1, 0.2, 0.3, 0.5]\n" +
-      std::string(pose_only ? "evaluation: [pose]\n" : "");
+  const std::string text = "name: voxel-bench\nexperiment: default\noverrides:\n  pipeline: {methods: [" + method +
+                           "], primary_method: " + method +
+                           "}\nseeds: 1\ngrid:\n  pipeline.voxel_leaf_m: [0.1, 0.2, 0.3, 0.5]\n" +
+                           std::string(pose_only ? "evaluation: [pose]\n" : "");
   const studies::SweepSpec spec = studies::parse_sweep_spec(text, "<sweep_bench>", ".");
   const std::size_t trials = spec.trials().size();
   studies::SweepOptions options;
@@ -38,11 +38,15 @@ void BM_VoxelStudy(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_VoxelStudy)
-    ->ArgNames({"jobs", "pose_only"})
-    ->ArgsProduct({{1, 2}, {0, 1}})
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime()
-    ->Iterations(1);
+#define GRANARY_VOXEL_STUDY(method)                              \
+  BENCHMARK_CAPTURE(BM_VoxelStudy, method, std::string(#method)) \
+      ->ArgNames({"jobs", "pose_only"})                          \
+      ->ArgsProduct({{1, 2}, {0, 1}})                            \
+      ->Unit(benchmark::kSecond)                                 \
+      ->UseRealTime()                                            \
+      ->Iterations(1);
+
+GRANARY_VOXEL_STUDY(gicp)
+GRANARY_VOXEL_STUDY(gicp_native)
 
 BENCHMARK_MAIN();

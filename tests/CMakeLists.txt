@@ -44,6 +44,7 @@ granary_test_binary(sim_tests granary_sim
   sim/render_test.cpp)
 granary_test_binary(registration_tests granary_registration
   registration/method_test.cpp
+  registration/native_engine_test.cpp
   registration/pipeline_test.cpp
   registration/topology_test.cpp)
 granary_test_binary(metrics_tests granary_metrics
@@ -62,7 +63,8 @@ granary_test_binary(experiment_tests granary_experiment
   experiment/method_ordering_test.cpp
   experiment/motion_experiment_test.cpp
   experiment/overlap_test.cpp
-  experiment/evaluation_set_test.cpp)
+  experiment/evaluation_set_test.cpp
+  experiment/native_gicp_test.cpp)
 granary_test_binary(studies_tests granary_studies
   studies/sweep_spec_test.cpp
   studies/sweep_runner_test.cpp
