@@ -1,7 +1,6 @@
 #include "granary/core/cloud_file.hpp"
 
 #include <pcl/console/print.h>
-#include <pcl/conversions.h>
 #include <pcl/exceptions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>

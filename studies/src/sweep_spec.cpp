@@ -103,9 +103,8 @@ std::string read_experiment_text(core::MapReader& r, const std::string& base_dir
   return text.str();
 }
 
-bool names_methods(const YAML::Node& overrides) {
-  return overrides.IsMap() && overrides["pipeline"] && overrides["pipeline"].IsMap() &&
-         overrides["pipeline"]["methods"];
+bool names_pipeline_field(const YAML::Node& overrides, const char* field) {
+  return overrides.IsMap() && overrides["pipeline"] && overrides["pipeline"].IsMap() && overrides["pipeline"][field];
 }
 
 // The experiment every trial starts from: `overrides` applied to the experiment's text. Studies
@@ -113,14 +112,20 @@ bool names_methods(const YAML::Node& overrides) {
 // thousands of trials of all six methods cost the paper's PCL methods' time for little.
 std::string with_overrides(core::MapReader& r, const std::string& experiment_text, bool built_in_default) {
   YAML::Node base = core::parse_yaml(experiment_text, r.text("experiment", "default"));
-  if (built_in_default && !(r.has("overrides") && names_methods(r.node("overrides")))) {
+  const YAML::Node overrides = r.has("overrides") ? r.node("overrides") : YAML::Node();
+  if (built_in_default && !names_pipeline_field(overrides, "methods")) {
     base["pipeline"]["methods"] = YAML::Load("[gicp_native]");
     base["pipeline"]["primary_method"] = "gicp_native";
   }
+  // A methods list without its primary method takes the first listed, as in an experiment
+  // file: the base's primary_method need not be among the new methods.
+  if (names_pipeline_field(overrides, "methods") && !names_pipeline_field(overrides, "primary_method") &&
+      base["pipeline"].IsMap()) {
+    base["pipeline"].remove("primary_method");
+  }
   if (r.has("overrides")) {
-    const YAML::Node o = r.node("overrides");
-    if (!o.IsMap()) r.fail("overrides", "expected a map of experiment fields");
-    merge_into(base, o);
+    if (!overrides.IsMap()) r.fail("overrides", "expected a map of experiment fields");
+    merge_into(base, overrides);
   }
   YAML::Emitter e;
   e << base;

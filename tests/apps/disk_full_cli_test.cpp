@@ -4,6 +4,7 @@
 #include <sys/mount.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -63,8 +64,11 @@ class DiskFullTest : public QuickStudyTest {
   }
 };
 
-#define DISK_OR_SKIP(var, bytes)    \
-  const fs::path var = disk(bytes); \
+// Away from CI (a developer without root) the test is skipped with its reason; under CI, where
+// it is the only proof of the disk-full line of issue 21, it fails instead.
+#define DISK_OR_SKIP(var, bytes)                                                        \
+  const fs::path var = disk(bytes);                                                     \
+  if (var.empty() && std::getenv("CI")) FAIL() << skip_reason << " (CI must run this)"; \
   if (var.empty()) GTEST_SKIP() << skip_reason
 
 TEST_F(DiskFullTest, ARunLeavesAWholeRunOrNoFileAndCheckNeverPassesAFailedOne) {

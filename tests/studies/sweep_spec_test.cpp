@@ -79,6 +79,11 @@ TEST(SweepSpecTest, StudiesOfTheDefaultRunGicpNativeUnlessTheyNameTheirMethods) 
     EXPECT_EQ(t.config.pipeline.methods, std::vector<registration::Method>{registration::Method::kGicp});
     EXPECT_EQ(t.config.primary_method, registration::Method::kGicp);
   }
+  // Methods that leave out the default experiment's primary (gicp): the first listed is primary.
+  const SweepSpec others = parsed("overrides:\n  pipeline: {methods: [icp, ndt]}\n");
+  for (const SweepTrial& t : others.trials()) EXPECT_EQ(t.config.primary_method, registration::Method::kIcp);
+  const SweepSpec chosen = parsed("overrides:\n  pipeline: {methods: [icp, ndt], primary_method: ndt}\n");
+  for (const SweepTrial& t : chosen.trials()) EXPECT_EQ(t.config.primary_method, registration::Method::kNdt);
 }
 
 TEST(SweepSpecTest, OverridesChangeEveryTrialAndKeepTheRest) {
