@@ -10,6 +10,7 @@ add_executable(granary
   cmd_scene.cpp
   cloud_argument.cpp
   thread_option.cpp
+  seed_option.cpp
 )
 target_link_libraries(granary PRIVATE granary_studies CLI11::CLI11 TBB::tbb)
 granary_target_options(granary)

@@ -1,6 +1,5 @@
 // granary check: a regression gate against a baseline; exit 1 on any regression, and on a run or
 // sweep that did not complete.
-#include <pcl/console/print.h>
 
 #include <iostream>
 #include <memory>
@@ -19,7 +18,6 @@ struct CheckArgs {
 
 int run_check(const CheckArgs& a) {
   const auto checks = studies::load_baseline(a.baseline);
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // a cloud that does not parse: our one line
   const std::string problem = studies::unfinished_problem(a.target);
   if (!problem.empty()) {
     std::cerr << "granary: check fails: " << problem << "\n";

@@ -1,6 +1,5 @@
 // granary evaluate: score given clouds under given extrinsics, truth-free (and against truth when
 // --truth is given); writes report.json, report.md and top_view.png.
-#include <pcl/console/print.h>
 
 #include <filesystem>
 #include <iostream>
@@ -39,7 +38,6 @@ std::map<std::string, Eigen::Isometry3d> extrinsics_map(const std::string& path)
 
 int evaluate(const EvaluateOptions& o) {
   namespace fs = std::filesystem;
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // errors are ours, one line
   std::vector<metrics::NamedCloud> clouds;
   for (const auto& arg : o.clouds) {
     const experiment::CloudInput input = parse_cloud_argument(arg);

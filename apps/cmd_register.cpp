@@ -33,6 +33,7 @@ struct RegisterOptions {
 
 int run(const RegisterOptions& options) {
   const auto thread_limit = limit_threads(options.threads);
+  if (options.base_frame.empty()) throw core::ConfigError("--base-frame", 0, "", "expected a frame name");
   std::vector<experiment::CloudInput> clouds;
   for (const auto& arg : options.clouds) clouds.push_back(parse_cloud_argument(arg));
   const experiment::Extrinsics initial = options.init.empty() ? experiment::identity_start(clouds, options.base_frame)

@@ -7,9 +7,12 @@
 
 #include "command.hpp"
 #include "granary/core/atomic_file.hpp"
+#include "granary/core/config_error.hpp"
 #include "granary/experiment/experiment.hpp"
 #include "granary/experiment/experiment_runner.hpp"
 #include "granary/experiment/report.hpp"
+#include "granary/registration/pipeline.hpp"
+#include "seed_option.hpp"
 #include "thread_option.hpp"
 
 namespace granary::apps {
@@ -30,8 +33,19 @@ int run(const RunOptions& options) {
           : experiment::load_experiment(options.experiment);
   if (options.seed) config.seed = *options.seed;
   core::require_writable_directory(options.out, "--out");
-  std::cerr << "granary: running '" << config.name << "' (" << config.source << "), seed " << config.seed << "\n";
-  const experiment::ExperimentOutcome outcome = experiment::run_experiment(config);
+  // On stdout: stderr holds warnings and the one line of an error.
+  double beams = 0.0;
+  for (const auto& mount : config.rig.sensors) beams += mount.model.beams_per_frame();
+  // How large the run is, before it starts (docs/limits.md): the beams decide the simulation's time.
+  std::cout << "granary: running '" << config.name << "' (" << config.source << "), seed " << config.seed << ": "
+            << config.rig.sensors.size() << " sensors, " << static_cast<long long>(beams) << " beams per frame\n"
+            << std::flush;
+  experiment::ExperimentOutcome outcome;
+  try {
+    outcome = experiment::run_experiment(config);
+  } catch (const registration::PipelineError& e) {  // the rig or the pipeline fields of this file
+    throw core::ConfigError(config.source, 0, "", e.what());
+  }
   for (const auto& w : outcome.scene_warnings) std::cerr << "granary: warning: " << w << "\n";
   experiment::write_outputs(outcome, options.out);
   std::cout << experiment::paper_table(outcome);
@@ -50,7 +64,7 @@ Command add_run_command(CLI::App& app) {
   cmd->add_option("experiment", options->experiment,
                   "experiment YAML (default: the built-in experiments/default.yaml)");
   cmd->add_option("--out", options->out, "output directory")->capture_default_str();
-  cmd->add_option("--seed", options->seed, "override the experiment's seed");
+  add_seed_option(cmd, options->seed);
   add_threads_option(cmd, options->threads);
   return {cmd, [options] { return run(*options); }};
 }

@@ -17,6 +17,7 @@
 #include "granary/sim/embree_scene.hpp"
 #include "granary/sim/lidar_simulator.hpp"
 #include "granary/sim/random.hpp"
+#include "seed_option.hpp"
 
 namespace granary::apps {
 namespace {
@@ -32,7 +33,8 @@ int simulate(const SimulateOptions& options) {
   experiment::ExperimentConfig config = experiment::load_experiment(options.experiment);
   if (options.seed) config.seed = *options.seed;
   core::require_writable_directory(options.out, "--out");
-  std::cerr << "granary: simulating '" << config.name << "' (" << config.source << "), seed " << config.seed << "\n";
+  std::cout << "granary: simulating '" << config.name << "' (" << config.source << "), seed " << config.seed << "\n"
+            << std::flush;
 
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::string> warnings;
@@ -69,7 +71,7 @@ Command add_simulate_command(CLI::App& app) {
       app.add_subcommand("simulate", "simulate an experiment's rig: clouds and extrinsics, no registration");
   cmd->add_option("experiment", options->experiment, "experiment YAML")->required();
   cmd->add_option("--out", options->out, "output directory")->required();
-  cmd->add_option("--seed", options->seed, "override the experiment's seed");
+  add_seed_option(cmd, options->seed);
   return {cmd, [options] { return simulate(*options); }};
 }
 

@@ -5,8 +5,6 @@
 #include <string>
 #include <vector>
 
-#include <pcl/console/print.h>
-
 #include "command.hpp"
 #include "granary/core/atomic_file.hpp"
 #include "granary/core/config_error.hpp"
@@ -14,6 +12,7 @@
 #include "granary/studies/sweep.hpp"
 #include "granary/studies/sweep_summary.hpp"
 #include "sweep_slurm.hpp"
+#include "thread_option.hpp"
 
 namespace granary::apps {
 namespace {
@@ -31,6 +30,9 @@ struct SweepArgs {
 };
 
 int run_sweep(const SweepArgs& a) {
+  if (a.jobs < 1 || a.jobs > kMaxThreads) {
+    throw core::ConfigError("--jobs", 0, "", "expected a count from 1 to " + std::to_string(kMaxThreads));
+  }
   if (a.slurm.slurm) return run_slurm_sweep(a.spec, a.out, a.jobs, a.slurm);
   studies::SweepOptions options;
   options.jobs = a.jobs;
@@ -49,8 +51,6 @@ int run_sweep(const SweepArgs& a) {
   }
   const studies::SweepSpec spec = studies::load_sweep_spec(a.spec);
   core::require_writable_directory(a.out, "--out");
-  // A registration that fails is a stored result; PCL's own complaints would bury the progress.
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   const studies::SweepRunSummary s = studies::run_sweep(spec, a.out, options);
   std::cout << "granary: sweep '" << spec.name << "' shard " << a.shard << ": " << s.finished << " trials run, "
             << s.skipped << " already stored, " << s.failed << " ended with an error; " << a.out << "/results.sqlite\n";

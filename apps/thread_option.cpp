@@ -10,7 +10,10 @@ void add_threads_option(CLI::App* cmd, int& threads) {
 }
 
 std::unique_ptr<tbb::global_control> limit_threads(int threads) {
-  if (threads < 0) throw core::ConfigError("--threads", 0, "", "expected a count of at least 1, or 0 for every core");
+  if (threads < 0 || threads > kMaxThreads) {
+    throw core::ConfigError("--threads", 0, "",
+                            "expected a count from 1 to " + std::to_string(kMaxThreads) + ", or 0 for every core");
+  }
   if (threads == 0) return nullptr;
   return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                static_cast<std::size_t>(threads));

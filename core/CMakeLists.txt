@@ -7,6 +7,7 @@ add_library(granary_core
   src/cloud_file.cpp
   src/pcd_header_check.cpp
   src/ply_header_check.cpp
+  src/ply_body_check.cpp
   src/png_image.cpp
   src/yaml_text.cpp
   src/atomic_file.cpp)

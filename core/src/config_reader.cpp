@@ -1,10 +1,18 @@
 #include "granary/core/config_reader.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace granary::core {
 
 namespace {
+
+// A limit as docs/limits.md writes it: 1000, 0.001 or 1e+07.
+std::string shown_limit(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 std::string shown(const YAML::Node& n) {
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
@@ -56,6 +64,15 @@ double MapReader::positive(const std::string& key, double fallback) {
   const double v = number(key, fallback);
   // The value as the file wrote it ("-0.1", not std::to_string's "-0.100000").
   if (!(v > 0.0)) fail(key, "expected a positive number, got " + (has(key) ? shown(node_[key]) : std::to_string(v)));
+  return v;
+}
+
+double MapReader::positive(const std::string& key, double fallback, double max_value) {
+  const double v = positive(key, fallback);
+  if (v > max_value) {
+    fail(key, "expected a positive number of at most " + shown_limit(max_value) + " (docs/limits.md), got " +
+                  shown(node_[key]));
+  }
   return v;
 }
 

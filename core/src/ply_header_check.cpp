@@ -9,12 +9,12 @@
 
 #include "granary/core/cloud_file.hpp"
 #include "granary/core/config_error.hpp"
+#include "ply_header.hpp"
 
 namespace granary::core {
-namespace {
+namespace {}  // namespace
 
-// Bytes of one value of a PLY scalar type; 0 for a name PLY does not define.
-int type_bytes(const std::string& type) {
+int ply_type_bytes(const std::string& type) {
   static const std::map<std::string, int> bytes = {{"char", 1},  {"int8", 1},    {"uchar", 1},  {"uint8", 1},
                                                    {"short", 2}, {"int16", 2},   {"ushort", 2}, {"uint16", 2},
                                                    {"int", 4},   {"int32", 4},   {"uint", 4},   {"uint32", 4},
@@ -23,23 +23,7 @@ int type_bytes(const std::string& type) {
   return it == bytes.end() ? 0 : it->second;
 }
 
-struct PlyProperty {
-  std::string name;
-  std::string type;  // the value type; for a list, the item type
-  bool list = false;
-};
-
-struct PlyElement {
-  std::string name;
-  std::uint64_t count = 0;
-  std::vector<PlyProperty> properties;
-};
-
-struct PlyHeader {
-  std::string format;
-  std::vector<PlyElement> elements;
-  std::uint64_t data_offset = 0;
-};
+namespace {
 
 constexpr int kMaxHeaderLines = 1000;
 
@@ -56,13 +40,13 @@ void read_property(const std::vector<std::string>& w, PlyHeader& h, const std::s
   if (h.elements.empty()) throw ConfigError(path, line, "property", "expected an element before its properties");
   PlyProperty p;
   if (w.size() == 5 && w[1] == "list") {
-    if (type_bytes(w[2]) == 0 || type_bytes(w[3]) == 0) {
+    if (ply_type_bytes(w[2]) == 0 || ply_type_bytes(w[3]) == 0) {
       throw ConfigError(path, line, "property", "expected PLY types in 'property list " + w[2] + " " + w[3] + "'");
     }
-    p = {w[4], w[3], true};
+    p = {w[4], w[3], w[2], true};
   } else if (w.size() == 3) {
-    if (type_bytes(w[1]) == 0) throw ConfigError(path, line, "property", "expected a PLY type, got '" + w[1] + "'");
-    p = {w[2], w[1], false};
+    if (ply_type_bytes(w[1]) == 0) throw ConfigError(path, line, "property", "expected a PLY type, got '" + w[1] + "'");
+    p = {w[2], w[1], "", false};
   } else {
     throw ConfigError(path, line, "property", "expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
   }
@@ -83,6 +67,7 @@ PlyHeader read_ply_header(std::ifstream& in, const std::string& path) {
     if (w[0] == "end_header") {
       if (h.format.empty()) throw ConfigError(path, n, "format", "expected a format line before end_header");
       h.data_offset = static_cast<std::uint64_t>(in.tellg());
+      h.data_line = n + 1;
       return h;
     }
     if (w[0] == "format") {
@@ -107,7 +92,7 @@ void check_vertex_xyz(const PlyElement& vertex, const std::string& path) {
     const PlyProperty* p = nullptr;
     for (const auto& q : vertex.properties) p = q.name == name ? &q : p;
     if (!p) throw ConfigError(path, 0, "vertex", "expected properties x, y and z");
-    if (p->list || type_bytes(p->type) < 4 || p->type.find("int") != std::string::npos) {
+    if (p->list || ply_type_bytes(p->type) < 4 || p->type.find("int") != std::string::npos) {
       throw ConfigError(
           path, 0, std::string("vertex.") + name,
           "expected a float or double property, got '" + std::string(p->list ? "list " : "") + p->type + "'");
@@ -122,7 +107,7 @@ std::uint64_t least_bytes_through_vertices(const PlyHeader& h) {
   for (const auto& e : h.elements) {
     std::uint64_t per = 0;
     for (const auto& p : e.properties) {
-      per += h.format == "ascii" ? 2 : p.list ? 1 : static_cast<std::uint64_t>(type_bytes(p.type));
+      per += h.format == "ascii" ? 2 : p.list ? 1 : static_cast<std::uint64_t>(ply_type_bytes(p.type));
     }
     bytes += e.count * per;
     if (e.name == "vertex") break;
@@ -153,6 +138,7 @@ std::uint64_t check_ply_header(const std::string& path) {
                       "declares " + std::to_string(vertex->count) + " vertices, which need at least " +
                           std::to_string(needed) + " bytes; the file holds " + std::to_string(available));
   }
+  check_ply_body(path, h);
   return vertex->count;
 }
 

@@ -2,6 +2,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "granary/core/cloud_file.hpp"
 #include "granary/core/config_error.hpp"
 #include "granary/core/config_reader.hpp"
 #include "granary/core/pose.hpp"
@@ -15,9 +16,15 @@
 namespace granary::experiment {
 namespace {
 
-Eigen::Isometry3d read_pose(core::MapReader& r, const Eigen::Isometry3d& fallback) {
+// `max_abs_m` bounds each coordinate of xyz_m (docs/limits.md): PCL's k-d trees abort on clouds
+// moved beyond any real scene.
+Eigen::Isometry3d read_pose(core::MapReader& r, const Eigen::Isometry3d& fallback, double max_abs_m) {
   const Eigen::Vector3d rpy_rad = core::rpy_of(fallback.linear());
   const Eigen::Vector3d xyz = r.vec3("xyz_m", fallback.translation());
+  if (xyz.cwiseAbs().maxCoeff() > max_abs_m) {
+    r.fail("xyz_m",
+           "expected coordinates within " + std::to_string(static_cast<long long>(max_abs_m)) + " m (docs/limits.md)");
+  }
   const Eigen::Vector3d rpy_deg = r.vec3("rpy_deg", rpy_rad * (180.0 / core::kPi));
   return core::make_pose(xyz, rpy_deg * (core::kPi / 180.0));
 }
@@ -45,7 +52,7 @@ sim::SensorMount read_sensor(core::MapReader& r) {
   }
   if (overrides.size() > 0) sim::apply_lidar_overrides(s.model, overrides, r.file(), r.field("model"));
   s.model.physics.range_noise_sigma_m = r.non_negative("range_noise_sigma_m", s.model.physics.range_noise_sigma_m);
-  s.T_base_sensor = read_pose(r, Eigen::Isometry3d::Identity());
+  s.T_base_sensor = read_pose(r, Eigen::Isometry3d::Identity(), kMaxSensorOffsetM);
   if (r.has("azimuth_window_deg")) {
     const Eigen::Vector2d w = r.vec2("azimuth_window_deg", {-180.0, 180.0});
     if (!(w.y() > w.x()) || w.y() - w.x() > 360.0) {
@@ -74,7 +81,7 @@ ExperimentConfig parse_document(const YAML::Node& root, const std::string& sourc
 
   core::MapReader robot = core::child_map(top, "robot");
   if (c.scene.robot_xyz_m && !robot.has("xyz_m")) c.T_world_base.translation() = *c.scene.robot_xyz_m;
-  c.T_world_base = read_pose(robot, c.T_world_base);
+  c.T_world_base = read_pose(robot, c.T_world_base, core::kMaxCoordinateM);
   c.motion.velocity_mps = robot.vec3("velocity_mps", c.motion.velocity_mps);
   c.motion.yaw_rate_radps = core::deg_to_rad(robot.number("yaw_rate_deg_s", core::rad_to_deg(c.motion.yaw_rate_radps)));
   c.deskew = robot.boolean("deskew", c.deskew);
@@ -114,18 +121,18 @@ ExperimentConfig parse_document(const YAML::Node& root, const std::string& sourc
   pipeline.reject_unknown();
 
   core::MapReader evaluation = core::child_map(top, "evaluation");
-  c.point_to_plane.k = evaluation.integer("plane_k", c.point_to_plane.k, 3);
+  c.point_to_plane.k = evaluation.integer("plane_k", c.point_to_plane.k, 3, 1000);
   c.point_to_plane.max_neighbor_distance_m =
-      evaluation.positive("max_neighbor_distance_m", c.point_to_plane.max_neighbor_distance_m);
+      evaluation.positive("max_neighbor_distance_m", c.point_to_plane.max_neighbor_distance_m, 100.0);
   c.point_to_plane.min_planar_spread = evaluation.non_negative("min_planar_spread", c.point_to_plane.min_planar_spread);
   c.planar_consistency.ransac_distance_m =
       evaluation.positive("plane_ransac_distance_m", c.planar_consistency.ransac_distance_m);
   c.planar_consistency.min_plane_points = static_cast<std::size_t>(
-      evaluation.integer("plane_min_points", static_cast<int>(c.planar_consistency.min_plane_points), 3));
-  c.map_quality.radius_m = evaluation.positive("map_radius_m", c.map_quality.radius_m);
+      evaluation.integer("plane_min_points", static_cast<int>(c.planar_consistency.min_plane_points), 3, 10000000));
+  c.map_quality.radius_m = evaluation.positive("map_radius_m", c.map_quality.radius_m, 5.0);
   c.map_quality.voxel_leaf_m = evaluation.non_negative("map_voxel_leaf_m", c.map_quality.voxel_leaf_m);
   c.map_quality.max_query_points = static_cast<std::size_t>(
-      evaluation.integer("map_max_query_points", static_cast<int>(c.map_quality.max_query_points), 1));
+      evaluation.integer("map_max_query_points", static_cast<int>(c.map_quality.max_query_points), 1, 1000000));
   c.accuracy_bound.min_incidence_cos =
       evaluation.non_negative("bound_min_incidence_cos", c.accuracy_bound.min_incidence_cos);
   if (c.accuracy_bound.min_incidence_cos > 1.0) {

@@ -117,6 +117,10 @@ Extrinsics parse_extrinsics_yaml(const std::string& yaml_text, const std::string
       }
       if (!s.has("xyz_m")) s.fail("xyz_m", "expected [x, y, z] in metres");
       const Eigen::Vector3d t = s.vec3("xyz_m", Eigen::Vector3d::Zero());
+      if (t.cwiseAbs().maxCoeff() > kMaxSensorOffsetM) {
+        s.fail("xyz_m", "expected coordinates within " + std::to_string(static_cast<long long>(kMaxSensorOffsetM)) +
+                            " m of the base (docs/limits.md)");
+      }
       const bool has_q = s.has("quaternion_xyzw");
       const bool has_rpy = s.has("rpy_deg");
       if (!has_q && !has_rpy) s.fail("quaternion_xyzw", "expected quaternion_xyzw [x, y, z, w] or rpy_deg");

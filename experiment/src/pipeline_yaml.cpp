@@ -24,7 +24,7 @@ void read_native(core::MapReader& r, registration::NativeSettings& s) {
     s.kernel = registration::RobustKernel::kCauchy;
   else
     r.fail("kernel", "expected none, huber or cauchy, got '" + kernel + "'");
-  s.kernel_width = r.positive("kernel_width", s.kernel_width);
+  s.kernel_width = r.positive("kernel_width", s.kernel_width, 100.0);
   const std::string neighbourhood = r.text("neighbourhood", registration::to_string(s.neighbourhood));
   if (neighbourhood == "k")
     s.neighbourhood = registration::CovarianceNeighbourhood::kNearestK;
@@ -32,22 +32,22 @@ void read_native(core::MapReader& r, registration::NativeSettings& s) {
     s.neighbourhood = registration::CovarianceNeighbourhood::kRadius;
   else
     r.fail("neighbourhood", "expected k or radius, got '" + neighbourhood + "'");
-  s.covariance_radius_m = r.positive("covariance_radius_m", s.covariance_radius_m);
+  s.covariance_radius_m = r.positive("covariance_radius_m", s.covariance_radius_m, 10.0);
   s.plane_epsilon = r.positive("plane_epsilon", s.plane_epsilon);
   s.reciprocal = r.boolean("reciprocal", s.reciprocal);
   core::validated(r, [&] { s.validate(); });
 }
 
 void read_registration(core::MapReader& r, registration::RegistrationSettings& s) {
-  s.max_correspondence_distance_m = r.positive("max_correspondence_distance_m", s.max_correspondence_distance_m);
-  s.max_iterations = r.integer("max_iterations", s.max_iterations, 1);
+  s.max_correspondence_distance_m = r.positive("max_correspondence_distance_m", s.max_correspondence_distance_m, 100.0);
+  s.max_iterations = r.integer("max_iterations", s.max_iterations, 1, 10000);
   s.transformation_epsilon = r.non_negative("transformation_epsilon", s.transformation_epsilon);
   s.euclidean_fitness_epsilon = r.non_negative("euclidean_fitness_epsilon", s.euclidean_fitness_epsilon);
   s.reciprocal_correspondences = r.boolean("reciprocal_correspondences", s.reciprocal_correspondences);
-  s.normal_k = r.integer("normal_k", s.normal_k, 3);
-  s.gicp_covariance_k = r.integer("gicp_covariance_k", s.gicp_covariance_k, 3);
-  s.ndt_resolution_m = r.positive("ndt_resolution_m", s.ndt_resolution_m);
-  s.ndt_step_size_m = r.positive("ndt_step_size_m", s.ndt_step_size_m);
+  s.normal_k = r.integer("normal_k", s.normal_k, 3, 1000);
+  s.gicp_covariance_k = r.integer("gicp_covariance_k", s.gicp_covariance_k, 3, 1000);
+  s.ndt_resolution_m = r.positive("ndt_resolution_m", s.ndt_resolution_m, 100.0);
+  s.ndt_step_size_m = r.positive("ndt_step_size_m", s.ndt_step_size_m, 10.0);
   s.min_inlier_ratio = r.non_negative("min_inlier_ratio", s.min_inlier_ratio);
   core::MapReader native = core::child_map(r, "native");
   read_native(native, s.native);
@@ -98,8 +98,8 @@ void read_pipeline(core::MapReader& r, registration::PipelineSettings& p, regist
   bool primary_listed = false;
   for (auto m : p.methods) primary_listed |= m == primary;
   if (!primary_listed) r.fail("primary_method", "expected one of the methods listed in pipeline.methods");
-  p.voxel_leaf_m = r.positive("voxel_leaf_m", p.voxel_leaf_m);
-  p.min_points = static_cast<std::size_t>(r.integer("min_points", static_cast<int>(p.min_points), 1));
+  p.voxel_leaf_m = r.positive("voxel_leaf_m", p.voxel_leaf_m, 100.0);
+  p.min_points = static_cast<std::size_t>(r.integer("min_points", static_cast<int>(p.min_points), 1, 50000000));
   p.min_overlap_ratio = r.non_negative("min_overlap_ratio", p.min_overlap_ratio);
   if (r.has("crop_boxes")) {
     core::MapReader boxes = core::child_map(r, "crop_boxes");

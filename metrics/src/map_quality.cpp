@@ -21,9 +21,10 @@ MapQuality map_quality(const registration::Cloud& merged, const MapQualitySettin
   MapQuality out;
   out.mean_map_entropy = std::numeric_limits<double>::quiet_NaN();
   out.mean_plane_variance_m2 = out.mean_map_entropy;
-  const registration::Cloud::Ptr map = settings.voxel_leaf_m > 0.0
-                                           ? registration::voxel_downsample(merged, settings.voxel_leaf_m)
-                                           : pcl::make_shared<registration::Cloud>(merged);
+  const registration::Cloud::Ptr map =
+      settings.voxel_leaf_m > 0.0
+          ? registration::voxel_downsample(merged, settings.voxel_leaf_m, "evaluation.map_voxel_leaf_m")
+          : pcl::make_shared<registration::Cloud>(merged);
   out.map_points = map->size();
   if (map->empty()) return out;
 

@@ -1,5 +1,6 @@
 #include "granary/registration/pipeline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -93,8 +94,8 @@ PreparedPair prepare_pair(const SensorCloud& source, const SensorCloud& target, 
     case CropMode::kBoxes: {
       const auto box = settings.crop_boxes_base.find(source.name);
       if (box == settings.crop_boxes_base.end()) {
-        throw PipelineError(name + ": crop is 'boxes' but crop_boxes has no box '" + source.name +
-                            "' (give one, or set crop: auto)");
+        throw PipelineError("pipeline.crop_boxes: " + name + ": crop is 'boxes' but there is no box '" + source.name +
+                            "' (give one, or set pipeline.crop: auto)");
       }
       pair.source_kept = indices_inside(*source_all, box->second);
       pair.target_kept = indices_inside(*target_all, box->second);
@@ -120,12 +121,17 @@ PreparedPair prepare_pair(const SensorCloud& source, const SensorCloud& target, 
   pair.target_cropped_base = subset(*target_all, pair.target_kept);
   pair.source_base = voxel_downsample(*pair.source_cropped_base, settings.voxel_leaf_m);
   pair.target_base = voxel_downsample(*pair.target_cropped_base, settings.voxel_leaf_m);
+  if (std::find(settings.methods.begin(), settings.methods.end(), Method::kNdt) != settings.methods.end()) {
+    check_voxel_cells(*pair.target_base, settings.registration.ndt_resolution_m,
+                      "pipeline.registration.ndt_resolution_m");
+  }
   for (const auto* side : {&pair.source_base, &pair.target_base}) {
     const std::string& who = side == &pair.source_base ? source.name : target.name;
     if ((*side)->size() < settings.min_points) {
-      throw PipelineError(name + ": cropping (" + to_string(settings.crop) + ") and downsampling leave " +
-                          std::to_string((*side)->size()) + " points of '" + who + "' (minimum " +
-                          std::to_string(settings.min_points) + ")");
+      throw PipelineError("pipeline.min_points: " + name + ": cropping (" + to_string(settings.crop) +
+                          ") and downsampling leave " + std::to_string((*side)->size()) + " points of '" + who +
+                          "' (minimum " + std::to_string(settings.min_points) +
+                          "; change pipeline.crop, its box, voxel_leaf_m or min_points)");
     }
   }
   return pair;

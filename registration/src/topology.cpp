@@ -112,9 +112,10 @@ std::vector<TreeEdge> spanning_tree(const std::string& reference, const std::vec
         best_other = other.name;
       }
     }
-    throw PipelineError("sensor '" + s.name + "' overlaps no sensor connected to the reference '" + reference +
-                        "' (largest overlap ratio " + fixed(best, 3) + " with '" + best_other + "', minimum " +
-                        fixed(min_overlap_ratio, 3) + ")");
+    throw PipelineError("pipeline.min_overlap_ratio: sensor '" + s.name +
+                        "' overlaps no sensor connected to the reference '" + reference + "' (largest overlap ratio " +
+                        fixed(best, 3) + " with '" + best_other + "', minimum " + fixed(min_overlap_ratio, 3) +
+                        "; move or turn the sensor, or lower the ratio)");
   }
   return edges;
 }

@@ -4,12 +4,14 @@
 
 #include "granary/scenes/mesh_file.hpp"
 
+#include "granary/core/cloud_file.hpp"
 #include "granary/core/cloud_header_check.hpp"
 #include "granary/core/config_error.hpp"
 #include "granary/core/file_name.hpp"
 #include "mesh_labels.hpp"
 #include "mesh_points.hpp"
 #include "mesh_repair.hpp"
+#include "mesh_text_check.hpp"
 
 #include <unistd.h>
 #include <algorithm>
@@ -45,6 +47,7 @@ std::string checked_extension(const MeshFileOptions& options) {
       throw SceneFileError(path, where + (e.field.empty() ? "" : e.field + ": ") + e.message);
     }
   }
+  check_mesh_text(path, ext);
   return ext;
 }
 
@@ -137,6 +140,10 @@ std::vector<Eigen::Vector3d> vertex_points(const PolyMesh& poly, const MeshFileO
     if (is_stand_in(p.x()) || is_stand_in(p.y()) || is_stand_in(p.z())) p.setConstant(std::nan(""));
     p *= options.unit_scale_m;
     if (options.up_axis == UpAxis::kY) p = Eigen::Vector3d(p.x(), -p.z(), p.y());
+    if (p.allFinite() && p.cwiseAbs().maxCoeff() > core::kMaxCoordinateM) {
+      throw SceneFileError(options.path, "vertex " + std::to_string(v.idx()) + ": expected coordinates within " +
+                                             std::to_string(static_cast<long long>(core::kMaxCoordinateM)) + " m");
+    }
     points[v.idx()] = p;
   }
   return points;

@@ -120,7 +120,7 @@ LidarModel read_model(core::MapReader& f, const std::string& name, const std::st
         m.spinning.elevations_rad.push_back(core::deg_to_rad(lo + (hi - lo) * i / (count - 1)));
     }
     m.spinning.columns = f.integer("columns", m.spinning.columns, 1, 1 << 20);
-    m.spinning.period_s = f.positive("period_s", m.spinning.period_s);
+    m.spinning.period_s = f.positive("period_s", m.spinning.period_s, 10.0);
   } else if (pattern == "risley") {
     m.pattern = ScanPattern::kRisley;
     const YAML::Node prisms = f.node("prisms");
@@ -150,12 +150,16 @@ LidarModel read_model(core::MapReader& f, const std::string& name, const std::st
         if (!list[i].IsSequence() || list[i].size() != 2) {
           f.fail_at(list[i], f.field("emitter_offsets_deg") + "[" + std::to_string(i) + "]", "expected [h_deg, v_deg]");
         }
-        m.risley.emitter_offsets_rad.emplace_back(core::deg_to_rad(list[i][0].as<double>()),
-                                                  core::deg_to_rad(list[i][1].as<double>()));
+        double h = 0.0, v = 0.0;
+        if (!YAML::convert<double>::decode(list[i][0], h) || !YAML::convert<double>::decode(list[i][1], v) ||
+            !std::isfinite(h) || !std::isfinite(v)) {
+          f.fail_at(list[i], f.field("emitter_offsets_deg") + "[" + std::to_string(i) + "]", "expected [h_deg, v_deg]");
+        }
+        m.risley.emitter_offsets_rad.emplace_back(core::deg_to_rad(h), core::deg_to_rad(v));
       }
     }
     m.risley.point_rate_hz = f.positive("point_rate_hz", m.risley.point_rate_hz);
-    m.risley.integration_time_s = f.positive("integration_time_s", m.risley.integration_time_s);
+    m.risley.integration_time_s = f.positive("integration_time_s", m.risley.integration_time_s, 10.0);
   } else if (pattern == "table") {
     m.pattern = ScanPattern::kTable;
     std::filesystem::path csv = f.text("pattern_csv", "");
@@ -251,7 +255,7 @@ void apply_lidar_overrides(LidarModel& model, const YAML::Node& overrides, const
   core::MapReader f(file, overrides, field);
   try {
     if (f.has("integration_time_s")) {
-      const double t = f.positive("integration_time_s", 0.1);
+      const double t = f.positive("integration_time_s", 0.1, 10.0);
       if (model.pattern == ScanPattern::kRisley)
         model.risley.integration_time_s = t;
       else if (model.pattern == ScanPattern::kTable)

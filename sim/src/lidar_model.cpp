@@ -64,6 +64,8 @@ void LidarModel::validate() const {
     }
     require(spinning.columns > 0, name, "columns", "a positive number of firings per revolution");
     require(spinning.period_s > 0, name, "period_s", "a positive revolution period");
+    require(beams_per_frame() <= kMaxBeamsPerFrame, name, "columns",
+            "lasers x columns of at most 1e7 beams per frame (docs/limits.md)");
   } else if (pattern == ScanPattern::kRisley) {
     const double d1 = risley.prism1.deviation();
     const double d2 = risley.prism2.deviation();
@@ -74,14 +76,22 @@ void LidarModel::validate() const {
     require(!risley.emitter_offsets_rad.empty() && d1 + d2 + widest < 1.75, name, "prisms",
             "at least one emitter and a total deflection below 100 deg");
     require(risley.point_rate_hz > 0, name, "point_rate_hz", "a positive rate");
-    require(risley.integration_time_s > 0 && risley.point_rate_hz * risley.integration_time_s < 5e7, name,
-            "integration_time_s", "a positive time giving fewer than 5e7 points");
+    require(risley.integration_time_s > 0 && beams_per_frame() <= kMaxBeamsPerFrame, name, "integration_time_s",
+            "a positive time giving at most 1e7 beams per frame (docs/limits.md)");
   } else {
     require(!table.directions.empty() && table.directions.size() == table.time_s.size() &&
                 table.rings.size() == table.directions.size(),
             name, "pattern_csv", "at least one beam");
     require(table.integration_time_s >= 0, name, "integration_time_s", "a non-negative time");
+    require(beams_per_frame() <= kMaxBeamsPerFrame, name, "pattern_csv",
+            "at most 1e7 beams per frame (docs/limits.md)");
   }
+}
+
+double LidarModel::beams_per_frame() const {
+  if (pattern == ScanPattern::kSpinning) return static_cast<double>(spinning.elevations_rad.size()) * spinning.columns;
+  if (pattern == ScanPattern::kRisley) return std::floor(risley.point_rate_hz * risley.integration_time_s);
+  return static_cast<double>(table.directions.size());
 }
 
 double LidarModel::frame_time_s() const {

@@ -138,11 +138,13 @@ std::vector<std::uint64_t> read_seeds(core::MapReader& r) {
   const YAML::Node s = r.node("seeds");
   std::vector<std::uint64_t> seeds;
   if (s.IsScalar()) {
-    const int n = r.integer("seeds", 1, 1);
+    const int n = r.integer("seeds", 1, 1, static_cast<int>(kMaxTrials));
     for (int i = 1; i <= n; ++i) seeds.push_back(static_cast<std::uint64_t>(i));
     return seeds;
   }
   if (!s.IsSequence() || s.size() == 0) r.fail("seeds", "expected a count or a list of non-negative integers");
+  if (s.size() > kMaxTrials)
+    r.fail("seeds", "expected at most " + std::to_string(kMaxTrials) + " seeds (docs/limits.md)");
   for (const auto& v : s) {
     std::uint64_t seed = 0;
     try {
@@ -163,6 +165,12 @@ std::vector<std::uint64_t> read_seeds(core::MapReader& r) {
 void read_grid(core::MapReader& r, SweepSpec& spec) {
   const YAML::Node g = r.node("grid");
   if (!g.IsMap() || g.size() == 0) r.fail("grid", "expected a map of field -> list of values");
+  double cells = 1.0;
+  for (const auto& kv : g) cells *= kv.second.IsSequence() ? static_cast<double>(kv.second.size()) : 1.0;
+  if (cells > static_cast<double>(kMaxTrials)) {
+    r.fail("grid", "expected at most " + std::to_string(kMaxTrials) + " cells (docs/limits.md), got " +
+                       std::to_string(static_cast<long long>(cells)));
+  }
   spec.cells = {SweepCell{}};
   for (const auto& kv : g) {
     const std::string field = kv.first.Scalar();
@@ -193,7 +201,7 @@ void read_grid(core::MapReader& r, SweepSpec& spec) {
 // sampling `seed`, so that the same seed gives the same cells.
 void read_random(core::MapReader& r, SweepSpec& spec) {
   core::MapReader rr = core::child_map(r, "random");
-  const int samples = rr.integer("samples", 10, 1);
+  const int samples = rr.integer("samples", 10, 1, static_cast<int>(kMaxTrials));
   const auto seed = static_cast<std::uint64_t>(rr.integer("seed", 1, 0));
   if (!rr.has("fields")) rr.fail("fields", "expected a map of field -> {min, max}");
   core::MapReader fields = core::child_map(rr, "fields");
@@ -336,6 +344,12 @@ SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& sour
     spec.base_yaml = with_overrides(r, experiment_text, r.text("experiment", "default") == "default");
     spec.seeds = read_seeds(r);
     read_cells(r, spec);
+    const std::size_t trials = spec.cells.size() * spec.seeds.size();
+    if (trials > kMaxTrials) {
+      r.fail("seeds", "expected at most " + std::to_string(kMaxTrials) +
+                          " trials (cells x seeds, docs/limits.md), got " + std::to_string(spec.cells.size()) + " x " +
+                          std::to_string(spec.seeds.size()));
+    }
     spec.evaluation = read_evaluation(r);
     r.reject_unknown();
   } catch (const YAML::Exception& e) {

@@ -38,7 +38,7 @@ TEST_F(MeshReaderTest, EmptyMalformedAndMissingFilesNameTheFile) {
   const std::string empty = write("empty.obj", "");
   EXPECT_EQ(error_of(empty), empty + ": the mesh file is empty");
   const std::string no_faces = write("verts.obj", "v 0 0 0\nv 1 0 0\n");
-  EXPECT_EQ(error_of(no_faces), no_faces + ": the mesh has no faces");
+  EXPECT_EQ(error_of(no_faces), no_faces + ": expected faces ('f' lines); the file has none");
   const std::string garbage = write("junk.ply", "this is not a ply file\n");
   EXPECT_EQ(error_of(garbage), garbage + ": line 1: expected a PLY file (first line 'ply')");
   const std::string all_nan = write("nan.off", "OFF\n3 1 0\nnan 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");

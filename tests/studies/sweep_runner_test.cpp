@@ -16,7 +16,7 @@ namespace {
 
 // Cell 1 asks for more points than the clouds hold: its trial ends with an error.
 const char* const kTinySpec =
-    "name: tiny\noverrides:\n  pipeline: {methods: [gicp]}\ngrid:\n  pipeline.min_points: [100, 100000000]\n";
+    "name: tiny\noverrides:\n  pipeline: {methods: [gicp]}\ngrid:\n  pipeline.min_points: [100, 50000000]\n";
 
 SweepOptions quiet(bool resume = false) {
   SweepOptions o;
@@ -42,7 +42,7 @@ TEST(SweepRunnerTest, StoresEveryTrialAndAResumeRunsNothing) {
     EXPECT_EQ(store.meta("fingerprint"), spec.fingerprint());
     EXPECT_EQ(store.meta("trials_total"), "2");
     EXPECT_EQ(nlohmann::json::parse(store.meta("cells")),
-              (nlohmann::json{"pipeline.min_points=100", "pipeline.min_points=100000000"}));
+              (nlohmann::json{"pipeline.min_points=100", "pipeline.min_points=50000000"}));
     EXPECT_EQ(nlohmann::json::parse(store.meta("swept_fields")), nlohmann::json{"pipeline.min_points"});
 
     const std::vector<StoredTrial> trials = store.trials();
@@ -53,7 +53,7 @@ TEST(SweepRunnerTest, StoresEveryTrialAndAResumeRunsNothing) {
     EXPECT_GT(trials[0].wall_ms, 0.0);
     EXPECT_EQ(trials[1].trial, "c1-s1");
     EXPECT_EQ(trials[1].status, "error");
-    EXPECT_NE(trials[1].error.find("minimum 100000000"), std::string::npos) << trials[1].error;
+    EXPECT_NE(trials[1].error.find("minimum 50000000"), std::string::npos) << trials[1].error;
 
     // The trial that ran registered each of the two other sensors to the reference, once (GICP only).
     const std::vector<StoredResult> results = store.results();

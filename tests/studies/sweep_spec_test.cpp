@@ -215,7 +215,7 @@ TEST(SweepSpecTest, AMalformedSpecIsRejectedNamingTheField) {
   EXPECT_EQ(error_of("- 1\n"), "spec.yaml: expected a map with name, experiment, seeds and grid or random");
   EXPECT_EQ(error_of("grdi: {pipeline.voxel_leaf_m: [0.1]}\n"), "spec.yaml:1: grdi: is not a known field");
   EXPECT_EQ(error_of("overrides: [1]\n"), "spec.yaml:1: overrides: expected a map of experiment fields");
-  EXPECT_EQ(error_of("seeds: 0\n"), "spec.yaml:1: seeds: expected an integer >= 1, got '0'");
+  EXPECT_EQ(error_of("seeds: 0\n"), "spec.yaml:1: seeds: expected an integer in [1, 100000], got '0'");
   EXPECT_EQ(error_of("seeds: [1, -2]\n"), "spec.yaml:1: seeds: expected a count or a list of non-negative integers");
   EXPECT_EQ(error_of("seeds: []\n"), "spec.yaml:1: seeds: expected a count or a list of non-negative integers");
   EXPECT_EQ(error_of("grid: [1]\n"), "spec.yaml:1: grid: expected a map of field -> list of values");

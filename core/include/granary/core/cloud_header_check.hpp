@@ -19,7 +19,8 @@ std::uint64_t check_pcd_header(const std::string& path);
 
 // The same for a PLY cloud or mesh: a header that ends with end_header (within 1000 lines), a
 // vertex element with scalar float or double x, y, z, at most kMaxCloudPoints of any element,
-// and enough bytes for the elements up to the vertices. Returns the declared vertex count.
+// and data holding every declared element: numbers where ASCII values belong, enough bytes,
+// and face vertex indices that name a vertex. Returns the declared vertex count.
 std::uint64_t check_ply_header(const std::string& path);
 
 }  // namespace granary::core

@@ -27,6 +27,8 @@ class MapReader {
   // In [lo, hi], else "expected <expected>, got ...".
   double number(const std::string& key, double fallback, double lo, double hi, const std::string& expected);
   double positive(const std::string& key, double fallback);
+  // Positive and at most `max_value` (a limit of docs/limits.md).
+  double positive(const std::string& key, double fallback, double max_value);
   double non_negative(const std::string& key, double fallback);
   int integer(const std::string& key, int fallback, int min_value);
   int integer(const std::string& key, int fallback, int min_value, int max_value);

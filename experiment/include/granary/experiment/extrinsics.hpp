@@ -8,6 +8,9 @@
 
 namespace granary::experiment {
 
+// How far from the base frame a sensor may be, per coordinate (docs/limits.md).
+constexpr double kMaxSensorOffsetM = 1000.0;
+
 struct NamedExtrinsic {
   std::string sensor;  // the child frame
   Eigen::Isometry3d T_base_sensor = Eigen::Isometry3d::Identity();

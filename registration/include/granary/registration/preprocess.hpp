@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "granary/registration/cloud.hpp"
@@ -17,7 +18,12 @@ struct CropBox {
 // The indices of the points inside the box (PCL's CropBox, bounds included), ascending.
 std::vector<int> indices_inside(const Cloud& cloud, const CropBox& box);
 
-// One point per occupied voxel of edge `leaf_m` (the centroid of its points).
-Cloud::Ptr voxel_downsample(const Cloud& cloud, double leaf_m);
+// One point per occupied voxel of edge `leaf_m` (the centroid of its points). Throws
+// PipelineError naming `field` when the cloud's extent needs more voxels than PCL can index.
+Cloud::Ptr voxel_downsample(const Cloud& cloud, double leaf_m, const std::string& field = "pipeline.voxel_leaf_m");
+
+// Throws PipelineError naming `field` when a voxel grid of `cell_m` over `cloud` (PCL's
+// VoxelGrid, NDT's cells) would need more cells than PCL's int indices hold.
+void check_voxel_cells(const Cloud& cloud, double cell_m, const std::string& field);
 
 }  // namespace granary::registration

@@ -55,6 +55,10 @@ struct TablePattern {
   double integration_time_s = 0.0;  // 0: the whole table; else beams with time < this
 };
 
+// The most beams one frame of one sensor may fire (docs/limits.md): about 1.5 GB of points and
+// tens of seconds of ray casting on two cores.
+constexpr double kMaxBeamsPerFrame = 1e7;
+
 struct LidarModel {
   std::string name;
   ScanPattern pattern = ScanPattern::kSpinning;
@@ -66,7 +70,8 @@ struct LidarModel {
 
   // Throws std::invalid_argument "NAME.FIELD: expected ..." when the model cannot be simulated.
   void validate() const;
-  double frame_time_s() const;  // one revolution, one integration window, or the table's span
+  double frame_time_s() const;     // one revolution, one integration window, or the table's span
+  double beams_per_frame() const;  // before the azimuth window and dropout: the work of one frame
 };
 
 // One beam of a scan, in the sensor frame, in scan order.

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -25,6 +26,10 @@ struct SweepTrial {
   std::uint64_t seed = 0;
   experiment::ExperimentConfig config;
 };
+
+// The most trials (cells x seeds), and so cells or seeds, one study may hold (docs/limits.md):
+// each trial's experiment is parsed and kept when the spec is read.
+constexpr std::size_t kMaxTrials = 100'000;
 
 struct SweepSpec {
   std::string name;

@@ -1,0 +1,3 @@
+name: s
+experiment: nowhere.yaml
+seeds: 1

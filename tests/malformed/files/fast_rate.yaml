@@ -1,0 +1,7 @@
+pattern: risley
+density: dense
+prisms:
+  - {deviation_deg: 17.6, rate_hz: 121.3}
+  - {deviation_deg: 17.6, rate_hz: -78.9}
+point_rate_hz: 1.0e12
+integration_time_s: 0.1

@@ -1,0 +1,1 @@
+pipeline: {registration: {max_iterations: 2000000000}}

@@ -1,0 +1,1 @@
+evaluation: {map_radius_m: 1.0e6}

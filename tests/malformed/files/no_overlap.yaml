@@ -1,0 +1,4 @@
+sensors:
+  - {name: top, model: vlp16, xyz_m: [0, 0, 1.9], rpy_deg: [0, 0, 0]}
+  - {name: front, model: livox_mid70, xyz_m: [0.7, 0, 1], rpy_deg: [0, -90, 0]}
+pipeline: {crop: none}

@@ -1,0 +1,1 @@
+pipeline: {registration: {normal_k: 1000000000}}

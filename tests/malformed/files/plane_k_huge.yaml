@@ -1,0 +1,1 @@
+evaluation: {plane_k: 1000000000}

@@ -1,0 +1,1 @@
+evaluation: {map_max_query_points: 2000000000}

@@ -1,0 +1,1 @@
+scene: {path: nowhere.ply}

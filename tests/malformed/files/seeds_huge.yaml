@@ -1,0 +1,3 @@
+name: s
+experiment: default
+seeds: 1000000000

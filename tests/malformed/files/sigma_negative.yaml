@@ -1,0 +1,1 @@
+initial_error: {rotation_sigma_deg: -1}

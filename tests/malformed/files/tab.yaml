@@ -1,0 +1,2 @@
+pipeline:
+	voxel_leaf_m: 0.1

@@ -1,0 +1,4 @@
+name: s
+experiment: default
+seeds: 1
+grid: {pipeline.voxel_lief_m: [0.1]}

@@ -1,0 +1,1 @@
+robot: {velocity_mps: fast}
