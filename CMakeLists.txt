@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 include(cmake/CompilerOptions.cmake)
+include(cmake/Sanitizers.cmake)
 include(cmake/EmbedText.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

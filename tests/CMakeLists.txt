@@ -99,3 +99,8 @@ endforeach()
 add_test(NAME sizes_hold COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-sizes)
 add_test(NAME sizes_check_catches_long_files_and_functions
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_sizes_test.sh ${PROJECT_SOURCE_DIR}/scripts/check-sizes)
+
+# The readers of user input under libFuzzer (cmake/Sanitizers.cmake, docs/benchmarks.md#ci).
+if(GRANARY_FUZZ)
+  add_subdirectory(fuzz)
+endif()
