@@ -7,6 +7,7 @@
 #include "granary/core/cloud_header_check.hpp"
 #include "granary/core/config_error.hpp"
 #include "granary/core/file_name.hpp"
+#include "mesh_importer.hpp"
 #include "mesh_labels.hpp"
 #include "mesh_points.hpp"
 #include "mesh_repair.hpp"
@@ -66,7 +67,7 @@ OpenMesh::IO::Options read_poly_mesh(const std::string& path, const std::string&
   // OpenMesh reports its reasons on its own log stream; granary says which file failed.
   omerr().disable();
   omlog().disable();
-  const bool ok = OpenMesh::IO::read_mesh(poly, read_path, io);
+  const bool ok = read_mesh_guarded(poly, read_path, io);
   if (read_path != path) fs::remove(read_path);
   omerr().enable();
   omlog().enable();

@@ -62,5 +62,19 @@ TEST_F(MeshReaderTest, APlyHeaderIsCheckedBeforeOpenMeshReadsIt) {
   EXPECT_EQ(load_mesh_file(file(ok)).scene.num_faces(), 1u);
 }
 
+// Found by fuzz_mesh_ply (tests/fuzz/regressions/): OpenMesh sets the colour of a face it could
+// not add, at index -1, unless granary's importer skips it.
+TEST_F(MeshReaderTest, AColouredFaceOpenMeshCannotAddIsSkipped) {
+  const std::string twice = write("twice.ply",
+                                  "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                                  "property float z\nelement face 3\nproperty list uchar int vertex_indices\n"
+                                  "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n"
+                                  "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2 150 160 175\n3 0 1 2 150 160 175\n"
+                                  "3 0 3 1 150 160 175\n");
+  const LoadedMesh m = load_mesh_file(file(twice));
+  EXPECT_EQ(m.scene.num_faces(), 2u);  // the repeated face is a complex edge to OpenMesh: dropped
+  EXPECT_EQ(m.scene.truth(0).semantic, SemanticClass::kWall);  // 150 160 175 is the wall's colour
+}
+
 }  // namespace
 }  // namespace granary::scenes
