@@ -52,6 +52,14 @@ std::uint64_t element_count(const std::string& word, const std::string& path, in
   return v;
 }
 
+// The version as OpenMesh reads it (a float from a stream: "1e99" fails as surely as "n1.0").
+bool is_version(const std::string& word) {
+  std::istringstream in(word);
+  float version = 0;
+  in >> version;
+  return !in.fail() && in.eof();
+}
+
 void read_property(const std::vector<std::string>& w, PlyHeader& h, const std::string& path, int line) {
   if (h.elements.empty()) throw ConfigError(path, line, "property", "expected an element before its properties");
   PlyProperty p;
@@ -79,7 +87,22 @@ PlyHeader read_ply_header(std::ifstream& in, const std::string& path) {
     std::istringstream words(line);
     std::vector<std::string> w;
     for (std::string word; words >> word;) w.push_back(word);
-    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
+    if (w.empty()) continue;
+    // OpenMesh reads the header as a stream of words: a format line it cannot parse (or a
+    // comment before it), or a keyword among obj_info's words, leaves it looping for ever on a
+    // failed stream.
+    if (h.format.empty() && w[0] != "format") {
+      throw ConfigError(path, n, "format", "expected a format line before end_header (right after 'ply')");
+    }
+    if (w[0] == "comment") continue;
+    if (w[0] == "obj_info") {
+      for (const std::string& word : w) {
+        if (word == "element" || word == "property" || word == "end_header") {
+          throw ConfigError(path, n, "obj_info", "expected no PLY keyword in obj_info, got '" + word + "'");
+        }
+      }
+      continue;
+    }
     if (w[0] == "end_header") {
       if (h.format.empty()) throw ConfigError(path, n, "format", "expected a format line before end_header");
       h.data_offset = static_cast<std::uint64_t>(in.tellg());
@@ -89,6 +112,7 @@ PlyHeader read_ply_header(std::ifstream& in, const std::string& path) {
       if (w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian")) {
         throw ConfigError(path, n, "format", "expected ascii, binary_little_endian or binary_big_endian");
       }
+      if (!is_version(w[2])) throw ConfigError(path, n, "format", "expected a version number, got '" + w[2] + "'");
       h.format = w[1];
     } else if (w[0] == "element") {
       if (w.size() != 3) throw ConfigError(path, n, "element", "expected 'element NAME COUNT'");

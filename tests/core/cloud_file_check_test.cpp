@@ -198,6 +198,13 @@ std::vector<BadCloud> bad_clouds() {
       {"no_format.ply",
        "ply\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n",
        "format: expected a format line before end_header"},
+      // Found by fuzz_mesh_ply (tests/fuzz/regressions/): OpenMesh loops for ever on these.
+      {"bad_version.ply", "ply\nformat ascii n1.0\nelement vertex 1\nproperty float x\nend_header\n",
+       ":2: format: expected a version number, got 'n1.0'"},
+      {"comment_first.ply", "ply\ncomment ascii x\nformat ascii 1.0\nend_header\n",
+       ":2: format: expected a format line before end_header (right after 'ply')"},
+      {"obj_info_keyword.ply", kPlyHead + "obj_info element vertex x\nend_header\n",
+       ":3: obj_info: expected no PLY keyword in obj_info, got 'element'"},
       {"far.ply",
        kPlyHead + "element vertex 1\nproperty double x\nproperty double y\nproperty double z\n"
                   "end_header\n0 -2e7 0\n",
