@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -31,6 +32,14 @@ bool non_finite_token(const std::string& token) {
   for (char c : token) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (!t.empty() && (t[0] == '-' || t[0] == '+')) t.erase(0, 1);
   return t.rfind("nan", 0) == 0 || t == "inf" || t == "infinity";
+}
+
+// A vertex count from a header; a word that is not one counts no vertex (OpenMesh, which reads
+// the file next, refuses it with its reason).
+long long count_of(const std::string& word) {
+  long long n = 0;
+  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), n);
+  return error == std::errc() && end == word.data() + word.size() ? n : 0;
 }
 
 // A coordinate no real mesh has, standing in for NaN in a repaired copy (it fits a float, so it
@@ -62,14 +71,14 @@ class VertexRecords {
  private:
   void read_header(const std::vector<std::string>& tok) {
     if (ext_ == ".ply") {
-      if (tok.size() == 3 && tok[0] == "element" && tok[1] == "vertex") vertices_left_ = std::stoll(tok[2]);
+      if (tok.size() == 3 && tok[0] == "element" && tok[1] == "vertex") vertices_left_ = count_of(tok[2]);
       if (!tok.empty() && tok[0] == "end_header") in_header_ = false;
     } else if (!tok.empty() && tok[0][0] != '#') {
       if (counts_next_ || tok[0] != "OFF") {
-        vertices_left_ = std::stoll(tok[0]);
+        vertices_left_ = count_of(tok[0]);
         in_header_ = false;
       } else if (tok.size() > 1) {  // "OFF nv nf ne" on one line
-        vertices_left_ = std::stoll(tok[1]);
+        vertices_left_ = count_of(tok[1]);
         in_header_ = false;
       } else {
         counts_next_ = true;

@@ -22,6 +22,12 @@ TEST_F(MeshRepairTest, NanVerticesAndDegenerateFacesAreRemovedWithWarnings) {
   for (const auto& w : loaded.warnings) EXPECT_EQ(w.rfind(path + ": ", 0), 0u) << w;
 }
 
+// Found by fuzz_mesh_off (tests/fuzz/regressions/): the NaN scan read the counts with stoll.
+TEST_F(MeshRepairTest, ACountThatIsNotANumberIsASceneFileErrorNotAnInternalOne) {
+  const std::string path = write("bad_count.off", "OFF\nfour 1 0\nnan 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(error_of(path).rfind(path + ": ", 0), 0u) << error_of(path);
+}
+
 TEST_F(MeshRepairTest, APlaneIdOnFacesOffOnePlaneIsDroppedWithAWarning) {
   const std::string bent = write("bent.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 1\n3 0 1 2\n3 0 2 3\n");
   MeshFileOptions b = file(bent);
