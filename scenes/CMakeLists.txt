@@ -21,6 +21,7 @@ add_library(granary_scenes
   src/mesh_file.cpp
   src/mesh_labels.cpp
   src/mesh_reader.cpp
+  src/off_header_check.cpp
   src/mesh_repair.cpp
   src/mesh_writer.cpp
   src/scene_spec.cpp

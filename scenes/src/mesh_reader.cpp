@@ -11,6 +11,7 @@
 #include "mesh_labels.hpp"
 #include "mesh_points.hpp"
 #include "mesh_repair.hpp"
+#include "off_header_check.hpp"
 
 #include <unistd.h>
 #include <algorithm>
@@ -46,6 +47,7 @@ std::string checked_extension(const MeshFileOptions& options) {
       throw SceneFileError(path, where + (e.field.empty() ? "" : e.field + ": ") + e.message);
     }
   }
+  if (ext == ".off") check_off_header(path);  // OpenMesh reserves what the counts declare
   return ext;
 }
 

@@ -48,6 +48,18 @@ TEST_F(MeshReaderTest, EmptyMalformedAndMissingFilesNameTheFile) {
             std::string::npos);
 }
 
+// Found by fuzz_mesh_off (tests/fuzz/regressions/): OpenMesh reserves what the counts declare.
+TEST_F(MeshReaderTest, AnOffHeaderIsCheckedBeforeOpenMeshReadsIt) {
+  const std::string garbage = write("garbage.off", "OFF\xcf\xdf 2 3\n");
+  EXPECT_EQ(error_of(garbage).rfind(garbage + ": line 1: expected an OFF header", 0), 0u) << error_of(garbage);
+  const std::string huge = write("huge.off", "OFF\n1000000000 1 0\n");
+  EXPECT_EQ(error_of(huge), huge + ": vertices: expected at most 50000000, got 1000000000");
+  const std::string short_file = write("short.off", "OFF\n1000 1 0\n0 0 0\n");
+  EXPECT_EQ(error_of(short_file).rfind(short_file + ": declares 1000 vertices and 1 faces", 0), 0u);
+  const std::string words = write("words.off", "OFF\n# counts\nfour 1 0\n");
+  EXPECT_EQ(error_of(words), words + ": line 3: expected the counts 'VERTICES FACES EDGES', got 'four'");
+}
+
 TEST_F(MeshReaderTest, APlyHeaderIsCheckedBeforeOpenMeshReadsIt) {
   const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n";
   const std::string no_end = write("no_end.ply", head + "property float z\nelement face 1\n");
