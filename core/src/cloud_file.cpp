@@ -174,7 +174,14 @@ void write_scan_pcd(const std::string& path, const Scan& scan) {
 
 Scan read_scan_pcd(const std::string& path) {
   Scan scan;
-  if (pcl::io::loadPCDFile(path, scan) != 0) throw std::runtime_error(path + ": cannot read PCD");
+  pcl::PCLPointCloud2 blob;
+  int version = 0;
+  if (pcl::PCDReader().read(path, blob, scan.sensor_origin_, scan.sensor_orientation_, version) != 0) {
+    throw std::runtime_error(path + ": cannot read PCD");
+  }
+  // What pcl::io::loadPCDFile does, but an empty scan stays empty: PCL's conversion binds a
+  // reference to the first point of an empty cloud (undefined behaviour, UBSan's null check).
+  if (blob.width * blob.height > 0) pcl::fromPCLPointCloud2(blob, scan);
   return scan;
 }
 
