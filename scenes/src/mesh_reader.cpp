@@ -8,10 +8,12 @@
 #include "granary/core/cloud_header_check.hpp"
 #include "granary/core/config_error.hpp"
 #include "granary/core/file_name.hpp"
+#include "mesh_importer.hpp"
 #include "mesh_labels.hpp"
 #include "mesh_points.hpp"
 #include "mesh_repair.hpp"
 #include "mesh_text_check.hpp"
+#include "off_header_check.hpp"
 
 #include <unistd.h>
 #include <algorithm>
@@ -47,6 +49,7 @@ std::string checked_extension(const MeshFileOptions& options) {
       throw SceneFileError(path, where + (e.field.empty() ? "" : e.field + ": ") + e.message);
     }
   }
+  if (ext == ".off") check_off_header(path);  // OpenMesh reserves what the counts declare
   check_mesh_text(path, ext);
   return ext;
 }
@@ -69,7 +72,7 @@ OpenMesh::IO::Options read_poly_mesh(const std::string& path, const std::string&
   // OpenMesh reports its reasons on its own log stream; granary says which file failed.
   omerr().disable();
   omlog().disable();
-  const bool ok = OpenMesh::IO::read_mesh(poly, read_path, io);
+  const bool ok = read_mesh_guarded(poly, read_path, io);
   if (read_path != path) fs::remove(read_path);
   omerr().enable();
   omlog().enable();
