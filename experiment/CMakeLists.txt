@@ -4,6 +4,7 @@ add_library(granary_experiment
   src/extrinsics.cpp
   src/experiment_runner.cpp
   src/evaluation_set.cpp
+  src/fixed_point.cpp
   src/cloud_registration.cpp
   src/cloud_registration_report.cpp
   src/cloud_report.cpp

@@ -3,6 +3,7 @@ add_library(granary_studies
   src/sweep_runner.cpp
   src/results_store.cpp
   src/sweep_summary.cpp
+  src/axis_bias.cpp
   src/regression_check.cpp
   src/slurm_job.cpp
   src/store_lock.cpp

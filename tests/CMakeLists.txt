@@ -36,6 +36,7 @@ granary_test_binary(sim_tests granary_sim
   sim/embree_scene_test.cpp
   sim/lidar_model_test.cpp
   sim/lidar_simulator_test.cpp
+  sim/noise_free_planes_test.cpp
   sim/lidar_catalogue_test.cpp
   sim/lidar_physics_test.cpp
   sim/motion_test.cpp
@@ -64,12 +65,14 @@ granary_test_binary(experiment_tests granary_experiment
   experiment/motion_experiment_test.cpp
   experiment/overlap_test.cpp
   experiment/evaluation_set_test.cpp
-  experiment/native_gicp_test.cpp)
+  experiment/native_gicp_test.cpp
+  experiment/fixed_point_test.cpp)
 granary_test_binary(studies_tests granary_studies
   studies/sweep_spec_test.cpp
   studies/sweep_runner_test.cpp
   studies/results_store_test.cpp
   studies/sweep_summary_test.cpp
+  studies/axis_bias_test.cpp
   studies/regression_check_test.cpp
   studies/slurm_job_test.cpp
   studies/store_merge_test.cpp)

@@ -5,8 +5,8 @@
 namespace granary::experiment {
 
 const std::vector<std::string>& evaluation_names() {
-  static const std::vector<std::string> names = {"pose", "point_to_plane", "accuracy_bound", "planar_consistency",
-                                                 "map_quality"};
+  static const std::vector<std::string> names = {
+      "pose", "point_to_plane", "accuracy_bound", "planar_consistency", "map_quality", "fixed_point"};
   return names;
 }
 
@@ -16,6 +16,7 @@ std::vector<std::string> EvaluationSet::names() const {
   if (accuracy_bound) out.push_back("accuracy_bound");
   if (planar_consistency) out.push_back("planar_consistency");
   if (map_quality) out.push_back("map_quality");
+  if (fixed_point) out.push_back("fixed_point");
   return out;
 }
 
@@ -37,6 +38,7 @@ std::optional<EvaluationSet> evaluation_set_of(const std::vector<std::string>& n
   s.accuracy_bound = has("accuracy_bound");
   s.planar_consistency = has("planar_consistency");
   s.map_quality = has("map_quality");
+  s.fixed_point = has("fixed_point");
   return s;
 }
 

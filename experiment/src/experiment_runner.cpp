@@ -11,6 +11,7 @@
 #include "granary/sim/embree_scene.hpp"
 #include "granary/sim/lidar_simulator.hpp"
 #include "granary/sim/random.hpp"
+#include "fixed_point.hpp"
 #include "prepared_pair.hpp"
 
 namespace granary::experiment {
@@ -318,6 +319,7 @@ ExperimentOutcome run_experiment(const ExperimentConfig& config, const Evaluatio
 
   out.star = register_sensors(config, out);
   for (const auto& reg : out.star.registrations) out.rows.push_back(score_result(out, reg));
+  if (evaluation.fixed_point) detail::run_fixed_point(out);
 
   const auto eval_start = std::chrono::steady_clock::now();
   if (evaluation.accuracy_bound || evaluation.planar_consistency) {

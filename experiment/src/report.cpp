@@ -212,6 +212,15 @@ nlohmann::json result_json(const ExperimentOutcome& o, const ResultRow& row) {
   if (o.evaluation.accuracy_bound)
     r["bound_ratio"] = bound != nullptr ? bound_ratio_json(row.error, *bound) : nlohmann::json();
   if (o.evaluation.point_to_plane) detail::put_point_to_plane(r, row.point_to_plane);
+  if (row.fixed_point) {
+    const metrics::PoseError& d = row.fixed_point->drift;
+    r["fixed_point"] = {{"converged", row.fixed_point->result.converged},
+                        {"iterations", row.fixed_point->result.iterations},
+                        {"drift_rotation_deg", number_or_null(d.rotation_deg())},
+                        {"drift_translation_m", number_or_null(d.translation_m)},
+                        {"drift_rpy_deg", vector_json(d.rpy_deg())},
+                        {"drift_xyz_m", vector_json(d.xyz_m)}};
+  }
   if (reg.target != reg.reference) {  // registered through an intermediate: also against the reference
     r["reference_rotation_error_deg"] = number_or_null(row.reference_error.rotation_deg());
     r["reference_translation_error_m"] = number_or_null(row.reference_error.translation_m);

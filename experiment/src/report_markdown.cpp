@@ -154,6 +154,23 @@ void truth_section(std::ostringstream& out, const ExperimentOutcome& o) {
   }
 }
 
+// Every method started at the truth: how far it walks is its objective's bias, not its start.
+void fixed_point_section(std::ostringstream& out, const ExperimentOutcome& o) {
+  if (!o.evaluation.fixed_point) return;
+  out << "\n## Fixed-point test\n\n"
+      << "Every method started exactly at the truth of its pair, on the same clouds: where it stops is its "
+         "drift (docs/registration.md#the-fixed-point-test).\n\n"
+      << "| Pair | Method | Rotation (deg) | Roll / pitch / yaw (deg) | Translation (m) | x / y / z (m) |\n"
+      << "|---|---|---|---|---|---|\n";
+  for (const auto& r : o.rows) {
+    if (!r.fixed_point) continue;
+    const metrics::PoseError& d = r.fixed_point->drift;
+    out << "| " << r.pair_kind << ": " << r.registration.source << " -> " << r.registration.target << " | "
+        << registration::display_name(r.registration.method) << " | " << num(d.rotation_deg(), 4) << " | "
+        << triple(d.rpy_deg(), 4) << " | " << num(d.translation_m, 4) << " | " << triple(d.xyz_m, 4) << " |\n";
+  }
+}
+
 // The Cramér-Rao bound of each pair.
 void bound_section(std::ostringstream& out, const ExperimentOutcome& o) {
   out << "\n## Accuracy bound (Cramér-Rao, point-to-plane)\n\n"
@@ -235,6 +252,7 @@ std::string report_markdown(const ExperimentOutcome& o) {
   point_to_plane_section(out, o);
   planar_consistency_section(out, o);
   truth_section(out, o);
+  fixed_point_section(out, o);
   bound_section(out, o);
   bound_ratio_section(out, o);
   map_quality_section(out, o);

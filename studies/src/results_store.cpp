@@ -227,6 +227,14 @@ std::vector<StoredTrial> ResultsStore::trials() const {
   return out;
 }
 
+std::vector<std::pair<int, nlohmann::json>> ResultsStore::reports() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::pair<int, nlohmann::json>> out;
+  Statement s(db_, path_, "SELECT cell, report FROM trials WHERE status = 'ok' ORDER BY cell, seed");
+  while (s.step()) out.emplace_back(static_cast<int>(s.column_int(0)), nlohmann::json::parse(s.column_text(1)));
+  return out;
+}
+
 std::vector<StoredResult> ResultsStore::results() const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<StoredResult> out;

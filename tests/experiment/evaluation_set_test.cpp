@@ -49,7 +49,9 @@ TEST(EvaluationSetTest, APoseOnlyRunLeavesTheOtherMetricsOutAndKeepsItsPoseError
     const nlohmann::json& b = full["results"][i];
     EXPECT_FALSE(a.contains("point_to_plane_error_m"));
     EXPECT_FALSE(a.contains("bound_ratio"));
+    EXPECT_FALSE(a.contains("fixed_point"));
     EXPECT_TRUE(b.contains("point_to_plane_error_m"));
+    EXPECT_TRUE(b.contains("fixed_point"));
     for (const char* field : {"rotation_error_deg", "translation_error_m", "T_target_source_est", "converged"}) {
       EXPECT_EQ(a[field], b[field]) << field;
     }

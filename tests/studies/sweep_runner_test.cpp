@@ -117,8 +117,9 @@ TEST(SweepRunnerTest, APoseOnlyStudyStoresItsPoseErrorsAndNoMore) {
   run_sweep(parse_sweep_spec(one_trial + "evaluation: [pose]\n", "one.yaml", "."), lean_dir.dir(), quiet());
   const ResultsStore full(full_dir.store(), StoreAccess::kReadOnly);
   const ResultsStore lean(lean_dir.store(), StoreAccess::kReadOnly);
-  EXPECT_EQ(nlohmann::json::parse(full.meta("evaluation")),
-            (nlohmann::json{"pose", "point_to_plane", "accuracy_bound", "planar_consistency", "map_quality"}));
+  EXPECT_EQ(
+      nlohmann::json::parse(full.meta("evaluation")),
+      (nlohmann::json{"pose", "point_to_plane", "accuracy_bound", "planar_consistency", "map_quality", "fixed_point"}));
   EXPECT_EQ(nlohmann::json::parse(lean.meta("evaluation")), nlohmann::json{"pose"});
   const std::vector<StoredResult> a = full.results();
   const std::vector<StoredResult> b = lean.results();

@@ -239,7 +239,8 @@ TEST(SweepSpecTest, ASeedListedTwiceIsRejected) {
 TEST(SweepSpecTest, EvaluationDefaultsToEveryMetricAndANarrowerOneIsAnotherStudy) {
   const std::string base = "seeds: 2\ngrid: {pipeline.voxel_leaf_m: [0.1, 0.2]}\n";
   EXPECT_TRUE(parsed(base).evaluation.full());
-  const std::string all = "evaluation: [pose, point_to_plane, accuracy_bound, planar_consistency, map_quality]\n";
+  const std::string all =
+      "evaluation: [pose, point_to_plane, accuracy_bound, planar_consistency, map_quality, fixed_point]\n";
   EXPECT_TRUE(parsed(base + all).evaluation.full());
   EXPECT_EQ(parsed(base + all).fingerprint(), parsed(base).fingerprint());
   const SweepSpec lean = parsed(base + "evaluation: [pose, point_to_plane]\n");
@@ -250,7 +251,7 @@ TEST(SweepSpecTest, EvaluationDefaultsToEveryMetricAndANarrowerOneIsAnotherStudy
 TEST(SweepSpecTest, AnEvaluationWithoutPoseOrWithAnUnknownMetricIsRejected) {
   const std::string expected =
       "spec.yaml:1: evaluation: expected a list of metrics out of pose point_to_plane accuracy_bound "
-      "planar_consistency map_quality";
+      "planar_consistency map_quality fixed_point";
   EXPECT_EQ(error_of("evaluation: pose\n"), expected);
   EXPECT_EQ(error_of("evaluation: [[pose]]\n"), expected);
   EXPECT_EQ(error_of("evaluation: [point_to_plane]\n"),

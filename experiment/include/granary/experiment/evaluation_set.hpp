@@ -13,8 +13,9 @@ struct EvaluationSet {
   bool accuracy_bound = true;      // each pair's Cramer-Rao bound and the results' bound ratios
   bool planar_consistency = true;  // each pair's truth and RANSAC plane fits
   bool map_quality = true;         // the merged map under every set of extrinsics
+  bool fixed_point = true;         // every method again from the truth: how far it walks away
 
-  bool full() const { return point_to_plane && accuracy_bound && planar_consistency && map_quality; }
+  bool full() const { return point_to_plane && accuracy_bound && planar_consistency && map_quality && fixed_point; }
   // "pose" first, then the computed metrics in the order above.
   std::vector<std::string> names() const;
 };

@@ -2,6 +2,7 @@
 // truth into the initial extrinsics, register the star, and score every result against truth.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,13 @@ struct SimulatedSensor {
   core::Scan scan;  // sensor frame
 };
 
+// A method started at the truth of its pair (the fixed-point test): where it stops, and how far
+// that is from the truth (its drift).
+struct FixedPoint {
+  registration::RegistrationResult result;
+  metrics::PoseError drift;
+};
+
 struct ResultRow {
   registration::PairRegistration registration;
   std::string pair_kind;  // "sparse-dense", "sparse-sparse", "dense-dense"
@@ -32,6 +40,7 @@ struct ResultRow {
   metrics::PoseError error;            // of the estimated T_target_source
   metrics::PoseError reference_error;  // of the estimated T_reference_source (= error when target is the reference)
   metrics::SymmetricPointToPlaneError point_to_plane;
+  std::optional<FixedPoint> fixed_point;  // when the evaluation asks for it
 };
 
 // What the truth and the clouds of one registered pair say beyond the per-method rows.

@@ -67,6 +67,8 @@ class ResultsStore {
 
   std::vector<StoredTrial> trials() const;
   std::vector<StoredResult> results() const;
+  // The whole report of every trial that finished without an error, with its cell; in cell, seed order.
+  std::vector<std::pair<int, nlohmann::json>> reports() const;
   // Folds the write-ahead log back into the one file and leaves WAL mode, so that the store at
   // rest is a single file; throws when the disk refuses. The destructor tries the same quietly.
   void settle();
