@@ -80,5 +80,5 @@ evaluation:
   map_radius_m: 0.3            # MME / MPV neighbourhood radius
   map_voxel_leaf_m: 0.1        # equal-density downsampling of the merged map first
   map_max_query_points: 10000  # MME / MPV scored on an even subsample of this many map points
-  bound_min_incidence_cos: 0.25  # accuracy bound: floor of |n . ray| in the normal noise
+  bound_min_incidence_cos: 0.0   # accuracy bound: floor of |n . ray| in the normal noise (0: the simulator's model)
   degeneracy_ratio: 0.001      # information below this share of the strongest: a warning

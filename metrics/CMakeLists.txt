@@ -2,6 +2,7 @@ add_library(granary_metrics
   src/pose_error.cpp
   src/point_to_plane.cpp
   src/accuracy_bound.cpp
+  src/accuracy_bound_two_cloud.cpp
   src/planar_consistency.cpp
   src/map_quality.cpp
   src/cloud_evaluation.cpp)

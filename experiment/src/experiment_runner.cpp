@@ -6,12 +6,12 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "fixed_point.hpp"
 #include "granary/core/motion.hpp"
 #include "granary/scenes/scene_spec.hpp"
 #include "granary/sim/embree_scene.hpp"
 #include "granary/sim/lidar_simulator.hpp"
 #include "granary/sim/random.hpp"
-#include "fixed_point.hpp"
 #include "prepared_pair.hpp"
 
 namespace granary::experiment {
@@ -63,22 +63,26 @@ EvalCloud eval_cloud(const core::Scan& scan, const Eigen::Isometry3d& T_frame_se
   return out;
 }
 
-// The accuracy bound's samples: every return of the source on a known plane among the points
-// the pair's crop kept, in the source frame, with the plane's true normal and the model's range
-// noise.
-std::vector<metrics::BoundSample> bound_samples(const SimulatedSensor& source, const scenes::Scene& scene,
-                                                const Eigen::Isometry3d& T_world_base, const std::vector<int>& kept) {
-  const Eigen::Matrix3d R_source_world = (T_world_base * source.mount.T_base_sensor).linear().transpose();
+// The accuracy bound's samples of one cloud: every return of `sensor` on a known plane among the
+// points the pair's crop kept, moved into the source frame by the truth, with the plane's true
+// normal, the ray and the model's range noise at that range.
+std::vector<metrics::BoundSample> bound_samples(const SimulatedSensor& sensor, const SimulatedSensor& source,
+                                                const scenes::Scene& scene, const Eigen::Isometry3d& T_world_base,
+                                                const std::vector<int>& kept) {
+  const Eigen::Isometry3d T_source_world = (T_world_base * source.mount.T_base_sensor).inverse();
+  const Eigen::Isometry3d T_source_sensor = source.mount.T_base_sensor.inverse() * sensor.mount.T_base_sensor;
+  const sim::LidarPhysics& physics = sensor.mount.model.physics;
   std::vector<metrics::BoundSample> out;
   for (int i : kept) {
-    const auto& p = source.scan[static_cast<std::size_t>(i)];
+    const auto& p = sensor.scan[static_cast<std::size_t>(i)];
     if (p.plane_id < 0 || p.plane_id >= static_cast<int>(scene.planes().size())) continue;
     const Eigen::Vector3d point = p.getVector3fMap().cast<double>();
     metrics::BoundSample s;
-    s.point_m = point;
-    s.normal = R_source_world * scene.planes()[p.plane_id].normal;
-    s.ray_direction = point.normalized();
-    s.range_sigma_m = source.mount.model.physics.range_noise_sigma_m;
+    s.point_m = T_source_sensor * point;
+    s.normal = T_source_world.linear() * scene.planes()[p.plane_id].normal;
+    s.ray_direction = T_source_sensor.linear() * point.normalized();
+    s.range_sigma_m = physics.range_noise_sigma_m + physics.range_noise_per_m * point.norm();
+    s.plane = p.plane_id;
     out.push_back(s);
   }
   return out;
@@ -232,8 +236,11 @@ void score_planes(const ExperimentOutcome& out, const scenes::Scene& scene, cons
 void score_bound(ExperimentOutcome& out, const scenes::Scene& scene, const registration::PreparedPair& pair,
                  PairEvaluation& e) {
   const SimulatedSensor& source = out.sensor(pair.source);
-  e.bound = metrics::accuracy_bound(bound_samples(source, scene, out.config.T_world_base, pair.source_kept),
-                                    out.config.accuracy_bound);
+  const SimulatedSensor& target = out.sensor(pair.target);
+  const Eigen::Isometry3d& T_world_base = out.config.T_world_base;
+  e.bound = metrics::two_cloud_accuracy_bound(bound_samples(source, source, scene, T_world_base, pair.source_kept),
+                                              bound_samples(target, source, scene, T_world_base, pair.target_kept),
+                                              out.config.accuracy_bound);
   for (const auto& w : e.bound.weak_directions) out.warnings.push_back(e.source + " -> " + e.target + ": " + w.message);
   if (!e.bound.valid && e.bound.weak_directions.empty()) {
     out.warnings.push_back(e.source + " -> " + e.target + ": no accuracy bound: " + e.bound.reason);

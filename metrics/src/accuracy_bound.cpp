@@ -24,22 +24,35 @@ std::string axis_name(int k) {
 }
 
 AccuracyBound accuracy_bound(const std::vector<BoundSample>& samples, const AccuracyBoundSettings& settings) {
-  AccuracyBound out;
-  out.samples = samples.size();
   if (samples.empty()) {
+    AccuracyBound out;
     out.reason = "no samples on known planes";
     return out;
   }
+  Matrix6d information = Matrix6d::Zero();
   double sum_sq_range = 0.0;
   for (const auto& s : samples) {
     const Vector6d a = point_to_plane_jacobian(s.point_m, s.normal);
     const double sigma = normal_sigma_m(s, settings);
     if (!(sigma > 0.0)) continue;
-    out.information.noalias() += a * a.transpose() / (sigma * sigma);
+    information.noalias() += a * a.transpose() / (sigma * sigma);
     sum_sq_range += s.point_m.squaredNorm();
   }
-  out.lever_arm_m = settings.lever_arm_m > 0.0 ? settings.lever_arm_m : std::sqrt(sum_sq_range / samples.size());
+  const double lever_arm = settings.lever_arm_m > 0.0 ? settings.lever_arm_m : std::sqrt(sum_sq_range / samples.size());
+  return bound_of_information(information, samples.size(), lever_arm, settings);
+}
+
+AccuracyBound bound_of_information(const Matrix6d& information, std::size_t samples, double lever_arm_m,
+                                   const AccuracyBoundSettings& settings) {
+  AccuracyBound out;
+  out.samples = samples;
+  out.information = information;
+  out.lever_arm_m = lever_arm_m > 0.0 ? lever_arm_m : settings.lever_arm_m;
   if (!(out.lever_arm_m > 0.0)) out.lever_arm_m = 1.0;
+  if (samples == 0) {
+    out.reason = "no samples on known planes";
+    return out;
+  }
 
   // Scaled information of [L omega; tau]: J_s = S^-1 J S^-1 with S = diag(L, L, L, 1, 1, 1).
   Vector6d inv_scale;

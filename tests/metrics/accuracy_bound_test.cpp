@@ -77,6 +77,7 @@ TEST(AccuracyBoundTest, GrazingIncidenceIsFloored) {
   s.ray_direction = Eigen::Vector3d(1.0, 0.0, 0.01).normalized();
   s.range_sigma_m = 0.02;
   AccuracyBoundSettings settings;
+  settings.min_incidence_cos = 0.25;
   EXPECT_NEAR(normal_sigma_m(s, settings), 0.02 * settings.min_incidence_cos, 1e-12);
   s.ray_direction = Eigen::Vector3d(0.0, 0.6, -0.8);
   EXPECT_NEAR(normal_sigma_m(s, settings), 0.016, 1e-12);

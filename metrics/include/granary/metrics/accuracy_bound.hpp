@@ -22,13 +22,15 @@ struct BoundSample {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();         // true surface normal, unit, in F
   Eigen::Vector3d ray_direction = Eigen::Vector3d::UnitX();  // unit, from the sensor to the point
   double range_sigma_m = 0.02;                               // std of the range noise along the ray
+  int plane = -1;  // the surface's plane id: samples of one id share the nuisance plane of the two-cloud bound
 };
 
 struct AccuracyBoundSettings {
-  // The range noise seen along the normal is sigma |n . d|; at grazing incidence that tends to
-  // zero, which would give a grazing point almost infinite weight although its footprint is
-  // smeared along the surface. |n . d| is floored at this value (75.5 deg incidence).
-  double min_incidence_cos = 0.25;
+  // The range noise seen along the normal is sigma |n . d|. This floors |n . d|: 0 is the
+  // simulator's model exactly (noise along the ray only, no footprint), so the bound stays below
+  // every estimator; a positive floor models a footprint smeared along the surface at grazing
+  // incidence, which the simulation does not have.
+  double min_incidence_cos = 0.0;
   // A direction is near-degenerate when its (scaled) information is below this share of the
   // strongest direction's, i.e. its std is more than ~30 times the best-constrained one's.
   double degeneracy_ratio = 1e-3;
@@ -62,7 +64,20 @@ Vector6d point_to_plane_jacobian(const Eigen::Vector3d& point, const Eigen::Vect
 // The normal-direction noise of a sample under the incidence floor.
 double normal_sigma_m(const BoundSample& sample, const AccuracyBoundSettings& settings);
 
+// The bound with the source's returns on exactly known planes.
 AccuracyBound accuracy_bound(const std::vector<BoundSample>& samples, const AccuracyBoundSettings& settings);
+
+// The bound of two noisy clouds (accuracy_bound_two_cloud.cpp): both clouds' returns carry range
+// noise and every plane's normal and offset are unknown (nuisance parameters fitted from both),
+// so the information of the correction is each plane's Schur complement. All samples in frame F
+// (the target's moved there by the truth); a sample without a plane id is not used.
+AccuracyBound two_cloud_accuracy_bound(const std::vector<BoundSample>& source, const std::vector<BoundSample>& target,
+                                       const AccuracyBoundSettings& settings);
+
+// The bound of a Fisher information of [omega; tau] from `samples` returns: its per-axis std,
+// eigen-analysis and weak directions. lever_arm_m 0: the settings' (or 1 m if that is 0 too).
+AccuracyBound bound_of_information(const Matrix6d& information, std::size_t samples, double lever_arm_m,
+                                   const AccuracyBoundSettings& settings);
 
 // Name of axis k of [omega; tau]: "rotation about x (roll)", ..., "translation along z".
 std::string axis_name(int k);
