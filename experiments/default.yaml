@@ -70,6 +70,9 @@ pipeline:                      # defaults: the paper's parameter table
     ndt_resolution_m: 2.0            # NDT cell; 1 m cells of a sparse cloud hold single rings
     ndt_step_size_m: 0.1
     min_inlier_ratio: 0.3              # a result with fewer inliers is reported not converged
+    native:                            # gicp_native and p2plane_native only (docs/registration.md)
+      covariance_k: 50                 # gicp_native's own covariance k: 30 rings' neighbourhoods drift
+                                       # 4x more from the truth (tuning seeds 1000 and up)
 
 evaluation:
   plane_k: 30                  # neighbours of the local plane of the point-to-plane error (paper)

@@ -34,6 +34,8 @@ void read_native(core::MapReader& r, registration::NativeSettings& s) {
     r.fail("neighbourhood", "expected k or radius, got '" + neighbourhood + "'");
   s.covariance_radius_m = r.positive("covariance_radius_m", s.covariance_radius_m);
   s.plane_epsilon = r.positive("plane_epsilon", s.plane_epsilon);
+  s.covariance_k = r.integer("covariance_k", s.covariance_k, 0);
+  s.max_normal_ambiguity = r.positive("max_normal_ambiguity", s.max_normal_ambiguity);
   s.reciprocal = r.boolean("reciprocal", s.reciprocal);
   core::validated(r, [&] { s.validate(); });
 }

@@ -26,7 +26,8 @@ struct Correspondence {
 struct Problem {
   Problem(NativeObjective objective_, const Points& source_, const Points& target_, const RegistrationSettings& s)
       : objective(objective_), source(source_), target(target_), settings(s), target_tree(target_) {
-    const int k = objective == NativeObjective::kGicp ? s.gicp_covariance_k : s.normal_k;
+    const int gicp_k = s.native.covariance_k > 0 ? s.native.covariance_k : s.gicp_covariance_k;
+    const int k = objective == NativeObjective::kGicp ? gicp_k : s.normal_k;
     target_surfaces = estimate_surfaces(target, target_tree, k, s.native);
     // As PCL's: point-to-plane ICP checks reciprocity by reciprocal_correspondences, GICP by native.reciprocal.
     reciprocal = objective == NativeObjective::kPointToPlane ? s.reciprocal_correspondences : s.native.reciprocal;

@@ -34,6 +34,8 @@ void NativeSettings::validate() const {
   require(kernel_width > 0 && std::isfinite(kernel_width), "kernel_width", "a positive width");
   require(covariance_radius_m > 0 && std::isfinite(covariance_radius_m), "covariance_radius_m", "a positive radius");
   require(plane_epsilon > 0 && plane_epsilon <= 1, "plane_epsilon", "a number in (0, 1]");
+  require(covariance_k == 0 || covariance_k >= 3, "covariance_k", "0 (gicp_covariance_k) or at least 3");
+  require(max_normal_ambiguity > 0 && max_normal_ambiguity <= 1, "max_normal_ambiguity", "a ratio in (0, 1]");
   require(rotation_epsilon_rad > 0, "rotation_epsilon_rad", "a positive angle");
   require(translation_epsilon_m > 0, "translation_epsilon_m", "a positive distance");
 }

@@ -35,7 +35,9 @@ SurfaceModel estimate_surfaces(const Points& points, const KdTree& tree, int k, 
       for (std::size_t j : near) covariance += (points[j] - mean) * (points[j] - mean).transpose();
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
       eigen.computeDirect(covariance);
-      const Eigen::Matrix3d U = eigen.eigenvectors();  // eigenvalues ascending: U.col(0) is the normal
+      const Eigen::Vector3d lambda = eigen.eigenvalues();                   // ascending
+      if (lambda[0] > settings.max_normal_ambiguity * lambda[1]) continue;  // no clear normal: stays I
+      const Eigen::Matrix3d U = eigen.eigenvectors();                       // U.col(0) is the normal
       const Eigen::Vector3d plane(settings.plane_epsilon, 1.0, 1.0);
       model.covariances[i] = U * plane.asDiagonal() * U.transpose();
       model.normals[i] = U.col(0).normalized();

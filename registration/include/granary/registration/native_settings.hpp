@@ -24,6 +24,13 @@ struct NativeSettings {
   double kernel_width = 1.0;
   CovarianceNeighbourhood neighbourhood = CovarianceNeighbourhood::kNearestK;
   double covariance_radius_m = 0.5;
+  // gicp_native's own k (0: gicp_covariance_k, shared with PCL's GICP, whose numbers stay the paper's).
+  int covariance_k = 0;
+  // A neighbourhood whose smallest covariance eigenvalue is above this share of the middle one
+  // has no clear normal (a line, typically one ring of a sparse LiDAR): its point gets the
+  // isotropic covariance I, which says nothing about a direction, instead of a plane around a
+  // normal set by the range noise. 1: every neighbourhood is a plane (Segal et al.).
+  double max_normal_ambiguity = 1.0;
   // Segal et al. 2009: each covariance's eigenvalues become (epsilon, 1, 1), a plane.
   double plane_epsilon = 1e-3;
   // Stop when an update turns less than this and moves less than that.
