@@ -66,8 +66,8 @@ granary_test_binary(experiment_tests granary_experiment
   experiment/overlap_test.cpp
   experiment/evaluation_set_test.cpp
   experiment/native_gicp_test.cpp
-  experiment/fixed_point_test.cpp
-  experiment/accuracy_bound_monte_carlo_test.cpp)
+  experiment/accuracy_bound_monte_carlo_test.cpp
+  experiment/fixed_point_test.cpp)
 granary_test_binary(studies_tests granary_studies
   studies/sweep_spec_test.cpp
   studies/sweep_runner_test.cpp

@@ -91,10 +91,13 @@ PreparedPair prepare_pair(const SensorCloud& source, const SensorCloud& target, 
   const Cloud::Ptr target_all = transformed(*target.cloud, target.T_base_sensor_init);
   switch (settings.crop) {
     case CropMode::kBoxes: {
-      const auto box = settings.crop_boxes_base.find(source.name);
+      // A box is the overlap of a pair whichever way round it is registered: under by-density the
+      // sensor a box is keyed by can be the target.
+      auto box = settings.crop_boxes_base.find(source.name);
+      if (box == settings.crop_boxes_base.end()) box = settings.crop_boxes_base.find(target.name);
       if (box == settings.crop_boxes_base.end()) {
-        throw PipelineError(name + ": crop is 'boxes' but crop_boxes has no box '" + source.name +
-                            "' (give one, or set crop: auto)");
+        throw PipelineError(name + ": crop is 'boxes' but crop_boxes has no box '" + source.name + "' or '" +
+                            target.name + "' (give one, or set crop: auto)");
       }
       pair.source_kept = indices_inside(*source_all, box->second);
       pair.target_kept = indices_inside(*target_all, box->second);

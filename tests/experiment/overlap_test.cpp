@@ -91,6 +91,35 @@ TEST(OverlapTest, ByDensityChoosesTheDenseLidarAndReachesTheRearThroughTheTop) {
   EXPECT_LT(rear.reference_error.translation_m, 0.05);
 }
 
+// The paper's boxes are keyed by the sensor registered to the top LiDAR; under by-density the
+// top LiDAR is itself a source, and its pair with the front one is the front box's region.
+TEST(OverlapTest, ByDensityWorksUnderTheCropBoxes) {
+  ExperimentConfig c = default_experiment();
+  c.seed = 3;
+  c.pipeline.reference = "by-density";
+  c.pipeline.methods = {Method::kGicpNative};
+  c.primary_method = Method::kGicpNative;
+  ASSERT_EQ(c.pipeline.crop, registration::CropMode::kBoxes);
+  EvaluationSet pose_only;
+  pose_only.point_to_plane = pose_only.accuracy_bound = pose_only.planar_consistency = false;
+  pose_only.map_quality = pose_only.fixed_point = false;
+  const ExperimentOutcome o = run_experiment(c, pose_only);
+  ASSERT_EQ(o.star.pairs.size(), 2u);
+  const registration::PreparedPair& top = o.star.pairs[0];
+  ASSERT_EQ(top.source, "top");
+  const registration::CropBox& box = c.pipeline.crop_boxes_base.at("front");
+  for (const auto& p : *top.source_cropped_base) {
+    ASSERT_TRUE((p.getVector3fMap().cast<double>().array() >= box.min_m.array() - 1e-6).all());
+    ASSERT_TRUE((p.getVector3fMap().cast<double>().array() <= box.max_m.array() + 1e-6).all());
+  }
+  for (const std::string sensor : {"top", "rear"}) {
+    const ResultRow& r = row_of(o, sensor);
+    EXPECT_TRUE(r.registration.result.converged) << sensor;
+    EXPECT_LT(r.reference_error.rotation_deg(), 0.5) << sensor;
+    EXPECT_LT(r.reference_error.translation_m, 0.05) << sensor;
+  }
+}
+
 TEST(OverlapTest, TheRearCannotBeRegisteredDirectlyAgainstTheDenseLidar) {
   const ExperimentOutcome o = run_experiment(auto_crop_config("auto"));
   std::vector<registration::SensorCloud> clouds;
