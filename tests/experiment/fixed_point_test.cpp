@@ -1,6 +1,7 @@
 // The fixed-point test of every run: each method started at the truth of its pair. Started at
 // the truth anyway (no initial error), the run's own registrations are the fixed-point test, so
-// the drift must be their error to the last bit; and the report carries it for every row.
+// the drift must be their error (to rounding: the truth correction is composed of the
+// extrinsics); and the report carries it for every row.
 #include <gtest/gtest.h>
 
 #include "granary/experiment/experiment.hpp"
@@ -24,14 +25,14 @@ TEST(FixedPointTest, FromTheTruthTheDriftIsTheRunsOwnErrorAndTheReportHoldsIt) {
   for (const auto& row : o.rows) {
     ASSERT_TRUE(row.fixed_point.has_value()) << row.registration.source;
     const metrics::PoseError& d = row.fixed_point->drift;
-    EXPECT_DOUBLE_EQ(d.translation_m, row.error.translation_m) << row.registration.source;
-    EXPECT_DOUBLE_EQ(d.rotation_rad, row.error.rotation_rad) << row.registration.source;
+    EXPECT_NEAR(d.translation_m, row.error.translation_m, 1e-9) << row.registration.source;
+    EXPECT_NEAR(d.rotation_rad, row.error.rotation_rad, 1e-9) << row.registration.source;
     EXPECT_GT(d.translation_m, 0.0);  // noisy clouds: no method stays exactly at the truth
   }
   const nlohmann::json j = report_json(o);
   for (const auto& r : j["results"]) {
     ASSERT_TRUE(r.contains("fixed_point")) << r.dump();
-    EXPECT_EQ(r["fixed_point"]["drift_translation_m"], r["translation_error_m"]);
+    EXPECT_NEAR(r["fixed_point"]["drift_translation_m"].get<double>(), r["translation_error_m"].get<double>(), 1e-9);
     EXPECT_EQ(r["fixed_point"]["drift_xyz_m"].size(), 3u);
   }
 }
