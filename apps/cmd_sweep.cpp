@@ -71,8 +71,8 @@ int run_merge(const MergeArgs& a) {
 
 struct SummarizeArgs {
   std::string dir;
-  double max_rotation_deg = 1.0;
-  double max_translation_m = 0.05;
+  double max_rotation_deg = studies::SuccessCriterion{}.max_rotation_deg;
+  double max_translation_m = studies::SuccessCriterion{}.max_translation_m;
 };
 
 int run_summarize(const SummarizeArgs& a) {
@@ -122,9 +122,9 @@ Command add_summarize_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("summarize", "per cell median / p90 / max errors, success rate; CSV, Markdown, plots");
   cmd->add_option("dir", a->dir, "sweep output directory")->required();
-  cmd->add_option("--success-rotation-deg", a->max_rotation_deg, "success: rotation error below")
+  cmd->add_option("--success-rotation-deg", a->max_rotation_deg, "success: rotation error at most")
       ->capture_default_str();
-  cmd->add_option("--success-translation-m", a->max_translation_m, "success: translation error below")
+  cmd->add_option("--success-translation-m", a->max_translation_m, "success: translation error at most")
       ->capture_default_str();
   return {cmd, [a] { return run_summarize(*a); }};
 }

@@ -1,5 +1,5 @@
-# granary's default experiment: the situation of Wu et al. 2026 (Sensors 26, 3447) in a simulated
-# flat grain warehouse. `granary run` with no file runs exactly this file (it is compiled in).
+# granary's default experiment: a rig modelled on Wu et al. 2026 (Sensors 26, 3447) in a simulated
+# flat grain warehouse (granary's models, mounts and scene, not the paper's measured ones). `granary run` with no file runs exactly this file (it is compiled in).
 # Copy it, edit it, and run `granary run my.yaml`. Every field is optional: an omitted field
 # takes the value shown here. Units: metres and degrees, as the field names say.
 name: default
@@ -40,8 +40,8 @@ initial_error:                 # the "mechanical measurement": truth perturbed i
   translation_sigma_m: 0.05    # per axis
 
 pipeline:                      # defaults: the paper's parameter table
-  reference: auto              # the star's centre: auto (the sensor overlapping the most others,
-                               # the paper's finding), by-density, or a sensor's name
+  reference: auto              # the star's centre: auto (the sensor overlapping the most others),
+                               # by-density, or a sensor's name (docs/registration.md#reference-choice)
   methods: [icp, p2plane_icp, ndt, gicp, gicp_native, p2plane_native]   # the paper's four (PCL),
                                # then the native engine's GICP and point-to-plane ICP (docs/registration.md)
   primary_method: gicp         # the method whose estimate goes to extrinsics_est.yaml

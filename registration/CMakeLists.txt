@@ -2,6 +2,7 @@ add_library(granary_registration
   src/cloud.cpp
   src/preprocess.cpp
   src/method.cpp
+  src/convergence.cpp
   src/icp.cpp
   src/point_to_plane_icp.cpp
   src/ndt.cpp

@@ -44,6 +44,7 @@ granary_test_binary(sim_tests granary_sim
   sim/render_test.cpp)
 granary_test_binary(registration_tests granary_registration
   registration/method_test.cpp
+  registration/convergence_test.cpp
   registration/native_engine_test.cpp
   registration/pipeline_test.cpp
   registration/topology_test.cpp)
@@ -61,6 +62,7 @@ granary_test_binary(experiment_tests granary_experiment
   experiment/default_experiment_test.cpp
   experiment/preset_experiment_test.cpp
   experiment/method_ordering_test.cpp
+  experiment/convergence_verdict_test.cpp
   experiment/motion_experiment_test.cpp
   experiment/overlap_test.cpp
   experiment/evaluation_set_test.cpp

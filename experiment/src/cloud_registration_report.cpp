@@ -53,6 +53,7 @@ nlohmann::json cloud_report_json(const CloudRegistrationOutcome& o) {
                             {"target", reg.target},
                             {"method", registration::to_string(reg.method)},
                             {"converged", reg.result.converged},
+                            {"verdict", registration::to_string(reg.result.verdict)},
                             {"status", reg.result.status},
                             {"iterations", reg.result.iterations},
                             {"time_ms", reg.result.time_ms},

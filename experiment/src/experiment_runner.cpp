@@ -166,7 +166,11 @@ void simulate(const ExperimentConfig& config, const scenes::Scene& scene, Experi
 registration::StarResult register_sensors(const ExperimentConfig& config, const ExperimentOutcome& out) {
   std::vector<registration::SensorCloud> clouds;
   for (const auto& s : out.sensors) clouds.push_back({s.mount.name, xyz_of(s.scan), s.T_base_sensor_init});
-  return registration::register_star(clouds, config.pipeline);
+  // The verdict judges each correction against the initial error this experiment draws.
+  registration::PipelineSettings pipeline = config.pipeline;
+  pipeline.registration.convergence.prior_rotation_sigma_rad = config.initial_error.rotation_sigma_rad;
+  pipeline.registration.convergence.prior_translation_sigma_m = config.initial_error.translation_sigma_m;
+  return registration::register_star(clouds, pipeline);
 }
 
 // One registration against truth: its pose errors (and the initial one's) and its
@@ -181,6 +185,8 @@ ResultRow score_result(const ExperimentOutcome& out, const registration::PairReg
   const Eigen::Isometry3d T_init = target.T_base_sensor_init.inverse() * source.T_base_sensor_init;
   row.initial_error = metrics::pose_error(row.T_target_source_gt, T_init);
   row.error = metrics::pose_error(row.T_target_source_gt, reg.T_target_source);
+  row.success = row.error.rotation_rad <= out.config.success.max_rotation_rad &&
+                row.error.translation_m <= out.config.success.max_translation_m;
   const SimulatedSensor& reference = out.sensor(reg.reference);
   row.reference_error =
       metrics::pose_error(reference.mount.T_base_sensor.inverse() * source.mount.T_base_sensor, reg.T_reference_source);
@@ -189,6 +195,22 @@ ResultRow score_result(const ExperimentOutcome& out, const registration::PairReg
                                                             reg.T_target_base_source_base, out.config.point_to_plane);
   }
   return row;
+}
+
+// Each pair's point-to-plane error under the truth, on the points every method is scored on:
+// no estimate can be expected below it.
+void score_floors(ExperimentOutcome& out) {
+  for (const auto& pair : out.star.pairs) {
+    const SimulatedSensor& source = out.sensor(pair.source);
+    const SimulatedSensor& target = out.sensor(pair.target);
+    const Eigen::Isometry3d T_target_source_gt = target.mount.T_base_sensor.inverse() * source.mount.T_base_sensor;
+    const Eigen::Isometry3d C_gt = target.T_base_sensor_init * T_target_source_gt * source.T_base_sensor_init.inverse();
+    const metrics::SymmetricPointToPlaneError floor =
+        metrics::pair_point_to_plane_error(pair, C_gt, out.config.point_to_plane);
+    for (auto& row : out.rows) {
+      if (row.registration.source == pair.source) row.truth_point_to_plane = floor;
+    }
+  }
 }
 
 // The scene's analytic planes that either cloud hit, in the target sensor's frame.
@@ -318,6 +340,7 @@ ExperimentOutcome run_experiment(const ExperimentConfig& config, const Evaluatio
 
   out.star = register_sensors(config, out);
   for (const auto& reg : out.star.registrations) out.rows.push_back(score_result(out, reg));
+  if (evaluation.point_to_plane) score_floors(out);
 
   const auto eval_start = std::chrono::steady_clock::now();
   if (evaluation.accuracy_bound || evaluation.planar_consistency) {

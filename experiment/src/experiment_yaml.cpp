@@ -132,6 +132,9 @@ ExperimentConfig parse_document(const YAML::Node& root, const std::string& sourc
     evaluation.fail("bound_min_incidence_cos", "expected a cosine in [0, 1]");
   }
   c.accuracy_bound.degeneracy_ratio = evaluation.positive("degeneracy_ratio", c.accuracy_bound.degeneracy_ratio);
+  c.success.max_rotation_rad =
+      core::deg_to_rad(evaluation.positive("success_rotation_deg", core::rad_to_deg(c.success.max_rotation_rad)));
+  c.success.max_translation_m = evaluation.positive("success_translation_m", c.success.max_translation_m);
   evaluation.reject_unknown();
 
   top.reject_unknown();

@@ -38,6 +38,17 @@ void read_native(core::MapReader& r, registration::NativeSettings& s) {
   core::validated(r, [&] { s.validate(); });
 }
 
+// The verdict's fields (registration.convergence: docs/metrics.md#convergence-verdict).
+void read_convergence(core::MapReader& r, registration::ConvergenceSettings& s) {
+  s.prior_rotation_sigma_rad =
+      core::deg_to_rad(r.non_negative("prior_rotation_sigma_deg", core::rad_to_deg(s.prior_rotation_sigma_rad)));
+  s.prior_translation_sigma_m = r.non_negative("prior_translation_sigma_m", s.prior_translation_sigma_m);
+  s.max_prior_chi2 = r.positive("max_prior_chi2", s.max_prior_chi2);
+  s.plane_inlier_distance_m = r.positive("plane_inlier_distance_m", s.plane_inlier_distance_m);
+  s.min_plane_inlier_ratio = r.non_negative("min_plane_inlier_ratio", s.min_plane_inlier_ratio);
+  core::validated(r, [&] { s.validate(); });
+}
+
 void read_registration(core::MapReader& r, registration::RegistrationSettings& s) {
   s.max_correspondence_distance_m = r.positive("max_correspondence_distance_m", s.max_correspondence_distance_m);
   s.max_iterations = r.integer("max_iterations", s.max_iterations, 1);
@@ -52,6 +63,9 @@ void read_registration(core::MapReader& r, registration::RegistrationSettings& s
   core::MapReader native = core::child_map(r, "native");
   read_native(native, s.native);
   native.reject_unknown();
+  core::MapReader convergence = core::child_map(r, "convergence");
+  read_convergence(convergence, s.convergence);
+  convergence.reject_unknown();
   core::validated(r, [&] { s.validate(); });
 }
 

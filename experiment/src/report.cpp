@@ -178,6 +178,16 @@ void add_sensors_json(const ExperimentOutcome& o, nlohmann::json& j) {
   }
 }
 
+// What the truth-free verdict rests on; null for a result rejected before it was judged.
+nlohmann::json convergence_json(const registration::RegistrationResult& result) {
+  if (!result.evidence) return nullptr;
+  const registration::ConvergenceEvidence& e = *result.evidence;
+  return {{"prior_chi2", number_or_null(e.prior_chi2)},
+          {"plane_inlier_ratio", number_or_null(e.plane_inlier_ratio)},
+          {"plane_residual_median_m", number_or_null(e.plane_residual_median_m)},
+          {"plane_scored_points", e.plane_scored_points}};
+}
+
 // One registration's row of report.json: its errors against truth, its point-to-plane error
 // and its pair's bound ratio.
 nlohmann::json result_json(const ExperimentOutcome& o, const ResultRow& row) {
@@ -191,8 +201,11 @@ nlohmann::json result_json(const ExperimentOutcome& o, const ResultRow& row) {
       {"target", reg.target},
       {"pair_kind", row.pair_kind},
       {"method", registration::to_string(reg.method)},
+      {"success", row.success},
       {"converged", reg.result.converged},
+      {"verdict", registration::to_string(reg.result.verdict)},
       {"status", reg.result.status},
+      {"convergence", convergence_json(reg.result)},
       {"iterations", reg.result.iterations},
       {"rotation_error_deg", number_or_null(row.error.rotation_deg())},
       {"translation_error_m", number_or_null(row.error.translation_m)},
@@ -211,7 +224,10 @@ nlohmann::json result_json(const ExperimentOutcome& o, const ResultRow& row) {
   };
   if (o.evaluation.accuracy_bound)
     r["bound_ratio"] = bound != nullptr ? bound_ratio_json(row.error, *bound) : nlohmann::json();
-  if (o.evaluation.point_to_plane) detail::put_point_to_plane(r, row.point_to_plane);
+  if (o.evaluation.point_to_plane) {
+    detail::put_point_to_plane(r, row.point_to_plane);
+    detail::put_point_to_plane_floor(r, row.point_to_plane, row.truth_point_to_plane);
+  }
   if (reg.target != reg.reference) {  // registered through an intermediate: also against the reference
     r["reference_rotation_error_deg"] = number_or_null(row.reference_error.rotation_deg());
     r["reference_translation_error_m"] = number_or_null(row.reference_error.translation_m);
@@ -257,7 +273,7 @@ std::string paper_table(const ExperimentOutcome& o) {
     groups.emplace_back(p.source, kind + ": " + p.source + " -> " + p.target);
   }
   const std::size_t name_w = 20;
-  const std::string cells = " P2Pl err (m)  Time (ms)  Rot (deg)  Trans (m)";
+  const std::string cells = " P2Pl 1-way (m)  Time (ms)  Rot (deg)  Trans (m)";
   out << "\n" << std::string(name_w, ' ');
   for (const auto& g : groups) out << " | " << padded(g.second, cells.size() - 1);
   out << "\n" << padded("Method", name_w);
@@ -278,15 +294,16 @@ std::string paper_table(const ExperimentOutcome& o) {
       }
       const bool ok = row->registration.result.converged;
       any_failed |= !ok;
-      out << detail::fixed_cell(row->point_to_plane.symmetric.mean_m, 12, 4) << (ok ? ' ' : '*')
+      out << detail::fixed_cell(row->point_to_plane.source_to_target.mean_m, 14, 4) << (ok ? ' ' : '*')
           << detail::fixed_cell(row->registration.result.time_ms, 10, 1)
           << detail::fixed_cell(row->error.rotation_deg(), 11, 3)
           << detail::fixed_cell(row->error.translation_m, 11, 4);
     }
     out << "\n";
   }
-  out << "\nRot / Trans: error of T_target_source against truth. ";
-  if (any_failed) out << "* not converged (see report.json: status).";
+  out << "\nP2Pl 1-way: the paper's point-to-plane error (source on target). Rot / Trans: error of "
+         "T_target_source against truth. ";
+  if (any_failed) out << "* not flagged converged (see report.json: verdict, status).";
   out << "\n";
   return out.str();
 }

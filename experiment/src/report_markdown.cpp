@@ -111,14 +111,31 @@ void title_section(std::ostringstream& out, const ExperimentOutcome& o) {
 // Table 1 of the paper: methods x pair kind.
 void point_to_plane_section(std::ostringstream& out, const ExperimentOutcome& o) {
   out << "## Point-to-plane error and time (the paper's first table)\n\n";
-  out << "Mean distance of each cloud's points to the local plane (k = " << o.config.point_to_plane.k
-      << ") of the other cloud, both ways round: the average of source-on-target and target-on-source "
-         "(granary's docs/metrics.md); a `*` marks a result that did not converge.\n\n";
-  method_table(out, o, {"Point-to-Plane Error (m)", "Time (ms)"}, [](const ResultRow& r) {
-    return " " + num(r.point_to_plane.symmetric.mean_m, 4) + (r.registration.result.converged ? "" : "*") + " | " +
-           num(r.registration.result.time_ms, 3) + " |";
+  out << "One-way (the paper's): mean distance of the source's points to the local plane (k = "
+      << o.config.point_to_plane.k
+      << ") of the target; symmetric: the average of that and target-on-source (docs/metrics.md). Points "
+         "farther than "
+      << num(o.config.point_to_plane.max_neighbor_distance_m, 2)
+      << " m from the other cloud are not scored. A `*` marks a result not flagged converged.\n\n";
+  method_table(out, o, {"One-way (m, the paper's)", "Symmetric (m)", "Time (ms)"}, [](const ResultRow& r) {
+    return " " + num(r.point_to_plane.source_to_target.mean_m, 4) + (r.registration.result.converged ? "" : "*") +
+           " | " + num(r.point_to_plane.symmetric.mean_m, 4) + " | " + num(r.registration.result.time_ms, 3) + " |";
   });
-  out << "\nThe distribution of the same distances (median / RMSE, m):\n\n";
+  out << "\nThe metric's floor: the same points and settings scored with the source moved by the truth "
+         "(one-way / symmetric, m):";
+  for (const auto& p : o.pairs) {
+    for (const auto& r : o.rows) {
+      if (r.registration.source != p.source || r.registration.method != o.config.pipeline.methods.front()) continue;
+      out << " " << p.pair_kind << " " << num(r.truth_point_to_plane.source_to_target.mean_m, 4) << " / "
+          << num(r.truth_point_to_plane.symmetric.mean_m, 4) << ";";
+    }
+  }
+  out << " each method's excess over it (m):\n\n";
+  method_table(out, o, {"one-way excess", "symmetric excess"}, [](const ResultRow& r) {
+    return " " + num(r.point_to_plane.source_to_target.mean_m - r.truth_point_to_plane.source_to_target.mean_m, 4) +
+           " | " + num(r.point_to_plane.symmetric.mean_m - r.truth_point_to_plane.symmetric.mean_m, 4) + " |";
+  });
+  out << "\nThe distribution of the symmetric distances (median / RMSE, m):\n\n";
   method_table(out, o, {"median", "RMSE", "scored points"}, [](const ResultRow& r) {
     return " " + num(r.point_to_plane.symmetric.median_m, 4) + " | " + num(r.point_to_plane.symmetric.rmse_m, 4) +
            " | " + std::to_string(r.point_to_plane.symmetric.scored_points) + " |";
@@ -142,12 +159,17 @@ void planar_consistency_section(std::ostringstream& out, const ExperimentOutcome
 void truth_section(std::ostringstream& out, const ExperimentOutcome& o) {
   out << "\n## Pose error against truth\n\n"
       << "E = T_gt^-1 * T_est of T_target_source, in the source's frame (docs/conventions.md).\n\n"
-      << "| Pair | Method | Converged | Rotation (deg) | Roll / pitch / yaw (deg) | Translation (m) | x / y / z (m) | "
-         "Initial rotation (deg) | Initial translation (m) |\n|---|---|---|---|---|---|---|---|---|\n";
+      << "Success: rotation error at most " << num(core::rad_to_deg(o.config.success.max_rotation_rad), 2)
+      << " deg and translation error at most " << num(o.config.success.max_translation_m, 3)
+      << " m. Converged: the truth-free verdict (docs/metrics.md#convergence-verdict).\n\n"
+      << "| Pair | Method | Success | Converged | Rotation (deg) | Roll / pitch / yaw (deg) | Translation (m) | x / y / z (m) | "
+         "Initial rotation (deg) | Initial translation (m) |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : o.rows) {
     out << "| " << r.pair_kind << ": " << r.registration.source << " -> " << r.registration.target << " | "
-        << registration::display_name(r.registration.method) << " | "
-        << (r.registration.result.converged ? "yes" : "no (" + r.registration.result.status + ")") << " | "
+        << registration::display_name(r.registration.method) << " | " << (r.success ? "yes" : "no") << " | "
+        << (r.registration.result.converged ? "yes" : registration::to_string(r.registration.result.verdict) + " (" +
+                                                            r.registration.result.status + ")")
+        << " | "
         << num(r.error.rotation_deg(), 4) << " | " << triple(r.error.rpy_deg(), 4) << " | "
         << num(r.error.translation_m, 4) << " | " << triple(r.error.xyz_m, 4) << " | "
         << num(r.initial_error.rotation_deg(), 3) << " | " << num(r.initial_error.translation_m, 4) << " |\n";

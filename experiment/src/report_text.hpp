@@ -16,7 +16,8 @@ namespace granary::experiment::detail {
 // A JSON number, or null when it is not finite (JSON has no NaN).
 inline nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
-// The point-to-plane fields of a result (docs/report.md): the symmetric error and its two directions.
+// The point-to-plane fields of a result (docs/report.md): the symmetric error and its two
+// directions; source-to-target is the paper's one-way error.
 inline void put_point_to_plane(nlohmann::json& r, const metrics::SymmetricPointToPlaneError& e) {
   r["point_to_plane_error_m"] = number_or_null(e.symmetric.mean_m);
   r["point_to_plane_median_m"] = number_or_null(e.symmetric.median_m);
@@ -25,6 +26,15 @@ inline void put_point_to_plane(nlohmann::json& r, const metrics::SymmetricPointT
   r["point_to_plane_target_to_source_m"] = number_or_null(e.target_to_source.mean_m);
   r["point_to_plane_scored_points"] = e.symmetric.scored_points;
   r["point_to_plane_not_planar_points"] = e.symmetric.not_planar_points;
+}
+
+// The same under the truth (the metric's floor) and each error's excess over it.
+inline void put_point_to_plane_floor(nlohmann::json& r, const metrics::SymmetricPointToPlaneError& e,
+                                     const metrics::SymmetricPointToPlaneError& truth) {
+  r["point_to_plane_source_to_target_truth_m"] = number_or_null(truth.source_to_target.mean_m);
+  r["point_to_plane_source_to_target_excess_m"] = number_or_null(e.source_to_target.mean_m - truth.source_to_target.mean_m);
+  r["point_to_plane_truth_m"] = number_or_null(truth.symmetric.mean_m);
+  r["point_to_plane_excess_m"] = number_or_null(e.symmetric.mean_m - truth.symmetric.mean_m);
 }
 
 // A right-aligned table cell; "n/a" when not finite.

@@ -153,6 +153,7 @@ void RegistrationSettings::validate() const {
   require(ndt_step_size_m > 0, "ndt_step_size_m", "a positive step");
   require(min_inlier_ratio >= 0 && min_inlier_ratio <= 1, "min_inlier_ratio", "a ratio in [0, 1]");
   native.validate();
+  convergence.validate();
 }
 
 RegistrationResult register_pair(Method method, const Cloud& source, const Cloud& target,
@@ -206,6 +207,7 @@ RegistrationResult register_pair(Method method, const Cloud& source, const Cloud
     result.converged = false;
   } else {
     result.converged = true;
+    result.verdict = Verdict::kConverged;
     result.status = at_cap ? "converged (at iteration cap)" : "converged";
   }
   return result;

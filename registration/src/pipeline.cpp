@@ -23,6 +23,20 @@ const SensorCloud& sensor_named(const std::vector<SensorCloud>& sensors, const s
   throw PipelineError("no sensor named '" + name + "'");
 }
 
+
+// A result register_pair accepted gets the truth-free verdict of convergence.hpp; one it
+// rejected (no finite transform, too few inliers) stays rejected.
+void judge_result(const PreparedPair& pair, const SensorCloud& source, const SensorCloud& target,
+                  const ConvergenceSettings& settings, RegistrationResult& result) {
+  if (result.verdict != Verdict::kConverged) return;
+  result.evidence = convergence_evidence(*pair.source_base, *pair.target_base, result.T_target_source,
+                                         source.T_base_sensor_init, target.T_base_sensor_init, settings);
+  std::string reason;
+  result.verdict = judge(*result.evidence, settings, reason);
+  result.converged = result.verdict == Verdict::kConverged;
+  if (!result.converged) result.status = reason;
+}
+
 }  // namespace
 
 std::string to_string(CropMode mode) {
@@ -161,6 +175,8 @@ StarResult register_star(const std::vector<SensorCloud>& sensors, const Pipeline
     const PreparedPair& pair = star.pairs[k / methods];
     results[k] = register_pair(settings.methods[k % methods], *pair.source_base, *pair.target_base,
                                Eigen::Isometry3d::Identity(), settings.registration);
+    judge_result(pair, sensor_named(sensors, pair.source), sensor_named(sensors, pair.target),
+                 settings.registration.convergence, results[k]);
   });
 
   for (std::size_t e = 0; e < star.edges.size(); ++e) {

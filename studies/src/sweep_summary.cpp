@@ -44,7 +44,44 @@ std::string evaluation_line(const SweepSummary& s) {
   return out + "\n\n";
 }
 
+// "85% [70-93%]": a rate with its Wilson interval.
+std::string rate_text(const Rate& r) {
+  if (r.trials == 0) return "n/a";
+  return num(100.0 * r.rate(), 0) + "% [" + num(100.0 * r.low(), 0) + "-" + num(100.0 * r.high(), 0) + "%]";
+}
+
+// The Wilson score interval's centre and half-width at 95%.
+constexpr double kZ = 1.959963984540054;
+
+double wilson_bound(const Rate& r, double sign) {
+  if (r.trials == 0) return std::numeric_limits<double>::quiet_NaN();
+  const double n = static_cast<double>(r.trials);
+  const double p = r.rate();
+  const double z2 = kZ * kZ;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = kZ * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
+  return std::clamp(centre + sign * half, 0.0, 1.0);
+}
+
+std::string flags_text(const SweepSummary& s) {
+  if (s.flags.empty()) return "";
+  std::string out = "Converged flag against success (precision: successes among the flagged; recall: flagged "
+                    "among the successes; 95% Wilson intervals):\n";
+  for (const auto& f : s.flags) {
+    out += "  " + f.method + ": precision " + rate_text(f.precision) + " (" + std::to_string(f.precision.hits) + "/" +
+           std::to_string(f.precision.trials) + "), recall " + rate_text(f.recall) + " (" +
+           std::to_string(f.recall.hits) + "/" + std::to_string(f.recall.trials) + ")\n";
+  }
+  return out + "\n";
+}
+
 }  // namespace
+
+double Rate::rate() const {
+  return trials ? static_cast<double>(hits) / static_cast<double>(trials) : std::numeric_limits<double>::quiet_NaN();
+}
+double Rate::low() const { return wilson_bound(*this, -1.0); }
+double Rate::high() const { return wilson_bound(*this, 1.0); }
 
 double quantile(std::vector<double> v, double p) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
@@ -80,15 +117,24 @@ SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& suc
     std::size_t ok = 0;
   };
   std::map<std::tuple<int, std::string, std::string>, Acc> acc;
+  std::map<std::string, FlagAgreement> flags;
   for (const auto& r : store.results()) {
     Acc& a = acc[{r.cell, r.sensor, r.method}];
     a.rot.push_back(r.rotation_error_deg);
     a.trans.push_back(r.translation_error_m);
     a.p2pl.push_back(r.point_to_plane_error_m);
     a.time.push_back(r.time_ms);
-    a.ok += r.converged && r.rotation_error_deg < success.max_rotation_deg &&
-            r.translation_error_m < success.max_translation_m;
+    // NaN compares false: an error that could not be computed is no success.
+    const bool ok = r.rotation_error_deg <= success.max_rotation_deg && r.translation_error_m <= success.max_translation_m;
+    a.ok += ok;
+    FlagAgreement& f = flags[r.method];
+    f.method = r.method;
+    f.precision.trials += r.converged;
+    f.precision.hits += r.converged && ok;
+    f.recall.trials += ok;
+    f.recall.hits += r.converged && ok;
   }
+  for (const auto& [method, f] : flags) s.flags.push_back(f);
   for (const auto& [key, a] : acc) {
     CellSummary c;
     c.cell = std::get<0>(key);
@@ -104,6 +150,7 @@ SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& suc
     c.translation_max_m = quantile(a.trans, 1.0);
     c.point_to_plane_median_m = quantile(a.p2pl, 0.5);
     c.success_rate = c.trials ? double(a.ok) / double(c.trials) : 0.0;
+    c.success = {a.ok, c.trials};
     c.time_median_ms = quantile(a.time, 0.5);
     s.rows.push_back(c);
   }
@@ -117,18 +164,19 @@ std::string summary_table(const SweepSummary& s) {
   if (s.trials_failed) out << ", " << s.trials_failed << " ended with an error";
   out << "\n\n" << evaluation_line(s);
   char line[512];
-  std::snprintf(line, sizeof line, "%-4s %-32s %-7s %-12s %5s %9s %9s %9s %9s %9s %7s %9s\n", "cell", "params",
-                "sensor", "method", "n", "rot med", "rot p90", "rot max", "trans med", "trans p90", "success",
+  std::snprintf(line, sizeof line, "%-4s %-32s %-7s %-12s %5s %9s %9s %9s %9s %9s %-16s %9s\n", "cell", "params",
+                "sensor", "method", "n", "rot med", "rot p90", "rot max", "trans med", "trans p90", "success [95%]",
                 "time ms");
   out << line;
   for (const auto& c : s.rows) {
-    std::snprintf(line, sizeof line, "%-4d %-32s %-7s %-12s %5zu %9s %9s %9s %9s %9s %6.0f%% %9s\n", c.cell,
+    std::snprintf(line, sizeof line, "%-4d %-32s %-7s %-12s %5zu %9s %9s %9s %9s %9s %-16s %9s\n", c.cell,
                   params_text(c.params).substr(0, 32).c_str(), c.sensor.c_str(), c.method.c_str(), c.trials,
                   num(c.rotation_median_deg, 3).c_str(), num(c.rotation_p90_deg, 3).c_str(),
                   num(c.rotation_max_deg, 3).c_str(), num(c.translation_median_m, 4).c_str(),
-                  num(c.translation_p90_m, 4).c_str(), 100.0 * c.success_rate, num(c.time_median_ms, 1).c_str());
+                  num(c.translation_p90_m, 4).c_str(), rate_text(c.success).c_str(), num(c.time_median_ms, 1).c_str());
     out << line;
   }
+  out << "\n" << flags_text(s);
   return out.str();
 }
 
@@ -137,7 +185,8 @@ std::string summary_csv(const SweepSummary& s) {
   out << "cell";
   for (const auto& f : s.swept_fields) out << "," << f;
   out << ",sensor,method,trials,rotation_median_deg,rotation_p90_deg,rotation_max_deg,translation_median_m,"
-         "translation_p90_m,translation_max_m,point_to_plane_median_m,success_rate,time_median_ms\n";
+         "translation_p90_m,translation_max_m,point_to_plane_median_m,success_rate,success_low,success_high,"
+         "time_median_ms\n";
   for (const auto& c : s.rows) {
     const auto p = nlohmann::json::parse(c.params, nullptr, false);
     out << c.cell;
@@ -149,7 +198,8 @@ std::string summary_csv(const SweepSummary& s) {
     out << "," << c.sensor << "," << c.method << "," << c.trials << "," << num(c.rotation_median_deg, 6) << ","
         << num(c.rotation_p90_deg, 6) << "," << num(c.rotation_max_deg, 6) << "," << num(c.translation_median_m, 6)
         << "," << num(c.translation_p90_m, 6) << "," << num(c.translation_max_m, 6) << ","
-        << num(c.point_to_plane_median_m, 6) << "," << num(c.success_rate, 4) << "," << num(c.time_median_ms, 3)
+        << num(c.point_to_plane_median_m, 6) << "," << num(c.success_rate, 4) << "," << num(c.success.low(), 4) << ","
+        << num(c.success.high(), 4) << "," << num(c.time_median_ms, 3)
         << "\n";
   }
   return out.str();
@@ -159,7 +209,9 @@ std::string summary_markdown(const SweepSummary& s, const std::vector<std::strin
   std::ostringstream out;
   out << "# Sweep " << s.name << "\n\n" << s.trials_finished << " of " << s.trials_total << " trials finished";
   if (s.partial()) out << " (partial)";
-  out << ". Success: converged, rotation error < 1 deg and translation error < 5 cm.\n\n" << evaluation_line(s);
+  out << ". Success: rotation error at most 0.5 deg and translation error at most 5 cm against truth (95% Wilson "
+         "intervals in brackets).\n\n"
+      << evaluation_line(s);
   for (const auto& img : images) out << "![" << img << "](" << img << ")\n\n";
   out << "| cell | params | sensor | method | n | rot median (deg) | rot p90 | trans median (m) | trans p90 | success "
          "| time (ms) |\n";
@@ -168,8 +220,9 @@ std::string summary_markdown(const SweepSummary& s, const std::vector<std::strin
     out << "| " << c.cell << " | " << params_text(c.params) << " | " << c.sensor << " | " << c.method << " | "
         << c.trials << " | " << num(c.rotation_median_deg, 3) << " | " << num(c.rotation_p90_deg, 3) << " | "
         << num(c.translation_median_m, 4) << " | " << num(c.translation_p90_m, 4) << " | "
-        << num(100.0 * c.success_rate, 0) << "% | " << num(c.time_median_ms, 1) << " |\n";
+        << rate_text(c.success) << " | " << num(c.time_median_ms, 1) << " |\n";
   }
+  out << "\n" << flags_text(s);
   return out.str();
 }
 

@@ -1,10 +1,14 @@
-// End to end over ten seeds of the default experiment: the ordering of the paper's result table
-// (Wu et al. 2026, point-to-plane error per method) in the sparse-dense and the sparse-sparse
-// pair, on the mean over the seeds of the symmetric point-to-plane error.
+// End to end over ten held-back seeds (300-309, which no study and no other test uses) of the
+// default experiment: the paper's four methods judged against truth, by success rate and by the
+// medians of the rotation and translation errors. Each assertion is one that held first on
+// tuning seeds 1000-1009 (docs/registration.md#the-four-methods-against-truth); none uses a
+// point-to-plane error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
+#include <vector>
 
 #include "granary/experiment/experiment.hpp"
 #include "granary/experiment/experiment_runner.hpp"
@@ -14,40 +18,61 @@ namespace {
 
 using registration::Method;
 
-TEST(MethodOrderingTest, PaperOrderingOfPointToPlaneErrorOverTenSeeds) {
-  // pair kind -> method -> sums over seeds
-  std::map<std::string, std::map<Method, double>> p2pl;
-  std::map<std::string, std::map<Method, double>> rotation_deg;
+struct Tally {
+  int successes = 0;
+  std::vector<double> rotation_deg;
+  std::vector<double> translation_m;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+TEST(MethodOrderingTest, TruthRanksThePaperMethodsOnHeldBackSeeds) {
+  std::map<std::string, std::map<Method, Tally>> tally;  // pair kind -> method
+  EvaluationSet pose_only;
+  pose_only.point_to_plane = pose_only.accuracy_bound = pose_only.planar_consistency = pose_only.map_quality = false;
   constexpr int kSeeds = 10;
-  for (int seed = 1; seed <= kSeeds; ++seed) {
+  for (int seed = 300; seed < 300 + kSeeds; ++seed) {
     ExperimentConfig config = default_experiment();
     config.seed = static_cast<std::uint64_t>(seed);
-    const ExperimentOutcome o = run_experiment(config);
+    config.pipeline.methods = {Method::kIcp, Method::kPointToPlaneIcp, Method::kNdt, Method::kGicp};
+    const ExperimentOutcome o = run_experiment(config, pose_only);
     for (const auto& row : o.rows) {
-      ASSERT_TRUE(std::isfinite(row.point_to_plane.symmetric.mean_m)) << "seed " << seed;
-      p2pl[row.pair_kind][row.registration.method] += row.point_to_plane.symmetric.mean_m / kSeeds;
-      rotation_deg[row.pair_kind][row.registration.method] += row.error.rotation_deg() / kSeeds;
+      Tally& t = tally[row.pair_kind][row.registration.method];
+      t.successes += row.success;
+      t.rotation_deg.push_back(row.error.rotation_deg());
+      t.translation_m.push_back(row.error.translation_m);
     }
   }
-  ASSERT_EQ(p2pl.size(), 2u);
-  for (const auto& [kind, mean] : p2pl) {
+  ASSERT_EQ(tally.size(), 2u);
+  for (auto& [kind, by_method] : tally) {
+    const auto rot = [&](Method m) { return median(by_method.at(m).rotation_deg); };
+    const auto trans = [&](Method m) { return median(by_method.at(m).translation_m); };
+    const auto wins = [&](Method m) { return by_method.at(m).successes; };
     std::printf(
-        "%-14s p2pl (m) ICP %.4f  P2Pl-ICP %.4f  NDT %.4f  GICP %.4f | rot (deg) ICP %.3f  P2Pl-ICP %.3f  "
-        "NDT %.3f  GICP %.3f\n",
-        kind.c_str(), mean.at(Method::kIcp), mean.at(Method::kPointToPlaneIcp), mean.at(Method::kNdt),
-        mean.at(Method::kGicp), rotation_deg[kind].at(Method::kIcp), rotation_deg[kind].at(Method::kPointToPlaneIcp),
-        rotation_deg[kind].at(Method::kNdt), rotation_deg[kind].at(Method::kGicp));
-    // As in the paper: GICP below point-to-plane ICP and below NDT, and those two clearly below
-    // ICP, in both pairs (the symmetric error, docs/metrics.md).
-    EXPECT_LT(mean.at(Method::kGicp), mean.at(Method::kPointToPlaneIcp)) << kind;
-    EXPECT_LT(mean.at(Method::kGicp), mean.at(Method::kNdt)) << kind;
-    EXPECT_LT(mean.at(Method::kPointToPlaneIcp), 0.9 * mean.at(Method::kIcp)) << kind;
-    EXPECT_LT(mean.at(Method::kNdt), 0.9 * mean.at(Method::kIcp)) << kind;
-    // The truth agrees: GICP's rotation is the most accurate of the four.
-    for (Method m : {Method::kIcp, Method::kPointToPlaneIcp, Method::kNdt}) {
-      EXPECT_LT(rotation_deg[kind].at(Method::kGicp), rotation_deg[kind].at(m)) << kind << " " << to_string(m);
+        "%-14s success of %d: ICP %d  P2Pl-ICP %d  NDT %d  GICP %d | median rot (deg) %.3f %.3f %.3f %.3f | "
+        "median trans (m) %.4f %.4f %.4f %.4f\n",
+        kind.c_str(), kSeeds, wins(Method::kIcp), wins(Method::kPointToPlaneIcp), wins(Method::kNdt),
+        wins(Method::kGicp), rot(Method::kIcp), rot(Method::kPointToPlaneIcp), rot(Method::kNdt), rot(Method::kGicp),
+        trans(Method::kIcp), trans(Method::kPointToPlaneIcp), trans(Method::kNdt), trans(Method::kGicp));
+    // GICP and point-to-plane ICP nearly always succeed from the default initial error; ICP
+    // rarely does, and NDT no less often than ICP.
+    EXPECT_GE(wins(Method::kGicp), kSeeds - 1) << kind;
+    EXPECT_GE(wins(Method::kPointToPlaneIcp), kSeeds - 1) << kind;
+    EXPECT_LE(wins(Method::kIcp), 2) << kind;
+    EXPECT_GE(wins(Method::kNdt), wins(Method::kIcp)) << kind;
+    // Rotation: every other method's median below ICP's, GICP's below point-to-plane ICP's.
+    for (Method m : {Method::kPointToPlaneIcp, Method::kNdt, Method::kGicp}) {
+      EXPECT_LT(rot(m), rot(Method::kIcp)) << kind << " " << to_string(m);
     }
+    EXPECT_LT(rot(Method::kGicp), rot(Method::kPointToPlaneIcp)) << kind;
   }
+  // Translation in the sparse-dense pair: point-to-plane ICP's median below GICP's (GICP's bias,
+  // docs/registration.md).
+  const auto& sd = tally.at("sparse-dense");
+  EXPECT_LT(median(sd.at(Method::kPointToPlaneIcp).translation_m), median(sd.at(Method::kGicp).translation_m));
 }
 
 }  // namespace

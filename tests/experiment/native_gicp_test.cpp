@@ -51,8 +51,7 @@ Eigen::Isometry3d perturbation(unsigned seed) {
   return P;
 }
 
-// Success as the studies count it (studies::SuccessCriterion's defaults): converged, within
-// 1 deg and 5 cm of the truth.
+// This test's own success: converged, within 1 deg and 5 cm of the truth.
 bool succeeds(const registration::RegistrationResult& r, const Eigen::Isometry3d& T_gt) {
   const Eigen::Isometry3d E = T_gt.inverse() * r.T_target_source;
   return r.converged && rotation_deg(E) < 1.0 && E.translation().norm() < 0.05;

@@ -30,7 +30,7 @@ void fill(ResultsStore& store) {
   const double translation_m[] = {0.04, 0.01, 0.10, 0.03, 0.02};
   const double time_ms[] = {40.0, 10.0, 50.0, 30.0, 20.0};
   for (int i = 0; i < 5; ++i) {
-    const bool converged = i != 3;  // seed 4 did not converge: no success despite small errors
+    const bool converged = i != 3;  // seed 4 not flagged converged: success is judged on truth alone
     store.add_trial(
         ok_trial(0, i + 1, kFine),
         report_of({{"front", "gicp", converged, rotation_deg[i], translation_m[i], 0.001 * (i + 1), time_ms[i]}}));
@@ -83,8 +83,12 @@ TEST(SweepSummaryTest, QuantilesMeansAndSuccessOfAHandFilledStore) {
   EXPECT_DOUBLE_EQ(fine.translation_max_m, 0.10);
   EXPECT_NEAR(fine.point_to_plane_median_m, 0.003, 1e-12);
   EXPECT_DOUBLE_EQ(fine.time_median_ms, 30.0);
-  // Seeds 1, 2 and 5 succeed; seed 3 is 2 deg off, seed 4 did not converge.
-  EXPECT_DOUBLE_EQ(fine.success_rate, 0.6);
+  // Seeds 1, 2, 4 and 5 succeed (seed 4 although not flagged converged); seed 3 is 2 deg off.
+  EXPECT_DOUBLE_EQ(fine.success_rate, 0.8);
+  EXPECT_EQ(fine.success.hits, 4u);
+  EXPECT_EQ(fine.success.trials, 5u);
+  EXPECT_NEAR(fine.success.low(), 0.37553, 1e-5);  // Wilson, z = 1.96
+  EXPECT_NEAR(fine.success.high(), 0.96378, 1e-5);
 
   const CellSummary& coarse = s.rows[1];
   EXPECT_EQ(coarse.cell, 1);
@@ -94,7 +98,27 @@ TEST(SweepSummaryTest, QuantilesMeansAndSuccessOfAHandFilledStore) {
   EXPECT_NEAR(coarse.translation_median_m, 0.255, 1e-12);
   EXPECT_NEAR(coarse.translation_p90_m, 0.451, 1e-12);  // 0.01 + 0.9 * (0.5 - 0.01)
   EXPECT_DOUBLE_EQ(coarse.time_median_ms, 13.0);
-  EXPECT_DOUBLE_EQ(coarse.success_rate, 0.0);  // 1.0 deg is not below 1 deg
+  EXPECT_DOUBLE_EQ(coarse.success_rate, 0.0);  // 1.0 deg is above 0.5 deg
+  EXPECT_DOUBLE_EQ(coarse.success.low(), 0.0);
+  EXPECT_NEAR(coarse.success.high(), 0.65762, 1e-5);
+}
+
+TEST(SweepSummaryTest, TheConvergedFlagIsScoredAgainstSuccess) {
+  ScratchDir scratch;
+  {
+    ResultsStore store(scratch.store(), StoreAccess::kReadWrite);
+    fill(store);
+  }
+  const SweepSummary s = summarize_sweep(scratch.dir());
+  ASSERT_EQ(s.flags.size(), 1u);
+  // Flagged: cell 0 seeds 1, 2, 3, 5 and cell 1 seed 1; successes: cell 0 seeds 1, 2, 4, 5.
+  EXPECT_EQ(s.flags[0].method, "gicp");
+  EXPECT_EQ(s.flags[0].precision.hits, 3u);
+  EXPECT_EQ(s.flags[0].precision.trials, 5u);
+  EXPECT_EQ(s.flags[0].recall.hits, 3u);
+  EXPECT_EQ(s.flags[0].recall.trials, 4u);
+  EXPECT_NE(summary_table(s).find("gicp: precision 60% [23-88%] (3/5), recall 75% [30-95%] (3/4)"), std::string::npos)
+      << summary_table(s);
 }
 
 TEST(SweepSummaryTest, TheSuccessCriterionIsTheCallers) {
@@ -104,7 +128,7 @@ TEST(SweepSummaryTest, TheSuccessCriterionIsTheCallers) {
     fill(store);
   }
   const SweepSummary s = summarize_sweep(scratch.dir(), SuccessCriterion{5.0, 0.2});
-  EXPECT_DOUBLE_EQ(s.rows[0].success_rate, 0.8);  // seed 3's 2 deg and 10 cm now pass
+  EXPECT_DOUBLE_EQ(s.rows[0].success_rate, 1.0);  // seed 3's 2 deg and 10 cm now pass
   EXPECT_DOUBLE_EQ(s.rows[1].success_rate, 0.5);
 }
 
@@ -148,9 +172,13 @@ TEST(SweepSummaryTest, CsvShowsTheNumbers) {
   EXPECT_EQ(header,
             "cell,pipeline.voxel_leaf_m,sensor,method,trials,rotation_median_deg,rotation_p90_deg,rotation_max_deg,"
             "translation_median_m,translation_p90_m,translation_max_m,point_to_plane_median_m,success_rate,"
-            "time_median_ms");
-  EXPECT_EQ(fine, "0,0.1,front,gicp,5,0.300000,1.360000,2.000000,0.030000,0.076000,0.100000,0.003000,0.6000,30.000");
-  EXPECT_EQ(coarse, "1,0.2,front,gicp,2,1.000000,1.000000,1.000000,0.255000,0.451000,0.500000,0.003000,0.0000,13.000");
+            "success_low,success_high,time_median_ms");
+  EXPECT_EQ(
+      fine,
+      "0,0.1,front,gicp,5,0.300000,1.360000,2.000000,0.030000,0.076000,0.100000,0.003000,0.8000,0.3755,0.9638,30.000");
+  EXPECT_EQ(
+      coarse,
+      "1,0.2,front,gicp,2,1.000000,1.000000,1.000000,0.255000,0.451000,0.500000,0.003000,0.0000,0.0000,0.6576,13.000");
 }
 
 TEST(SweepSummaryTest, TableAndMarkdownShowTheNumbers) {
@@ -171,17 +199,18 @@ TEST(SweepSummaryTest, TableAndMarkdownShowTheNumbers) {
   std::vector<std::string> cells;
   for (std::string w; words >> w;) cells.push_back(w);
   EXPECT_EQ(cells, (std::vector<std::string>{"0", "pipeline.voxel_leaf_m=0.1", "front", "gicp", "5", "0.300", "1.360",
-                                             "2.000", "0.0300", "0.0760", "60%", "30.0"}))
+                                             "2.000", "0.0300", "0.0760", "80%", "[38-96%]", "30.0"}))
       << table;
 
   const std::string md = summary_markdown(s, {"plot_a.png"});
   EXPECT_NE(md.find("![plot_a.png](plot_a.png)"), std::string::npos) << md;
-  EXPECT_NE(
-      md.find("| 0 | pipeline.voxel_leaf_m=0.1 | front | gicp | 5 | 0.300 | 1.360 | 0.0300 | 0.0760 | 60% | 30.0 |"),
-      std::string::npos)
+  EXPECT_NE(md.find("| 0 | pipeline.voxel_leaf_m=0.1 | front | gicp | 5 | 0.300 | 1.360 | 0.0300 | 0.0760 | 80% "
+                    "[38-96%] | 30.0 |"),
+            std::string::npos)
       << md;
   EXPECT_NE(
-      md.find("| 1 | pipeline.voxel_leaf_m=0.2 | front | gicp | 2 | 1.000 | 1.000 | 0.2550 | 0.4510 | 0% | 13.0 |"),
+      md.find(
+          "| 1 | pipeline.voxel_leaf_m=0.2 | front | gicp | 2 | 1.000 | 1.000 | 0.2550 | 0.4510 | 0% [0-66%] | 13.0 |"),
       std::string::npos)
       << md;
 }

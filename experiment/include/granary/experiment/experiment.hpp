@@ -18,6 +18,13 @@
 
 namespace granary::experiment {
 
+// A simulated result succeeds when its pairwise T_target_source is within both thresholds of
+// the truth (the verdict against truth; `converged` is the truth-free one).
+struct SuccessThresholds {
+  double max_rotation_rad = 0.5 * core::kPi / 180.0;  // 0.5 deg
+  double max_translation_m = 0.05;
+};
+
 struct ExperimentConfig {
   std::string name = "default";
   std::string source = "<built-in default>";  // the file it was read from
@@ -34,6 +41,7 @@ struct ExperimentConfig {
   metrics::PlanarConsistencySettings planar_consistency;
   metrics::MapQualitySettings map_quality;
   metrics::AccuracyBoundSettings accuracy_bound;
+  SuccessThresholds success;
 };
 
 // The text of experiments/default.yaml, compiled in.

@@ -32,6 +32,9 @@ struct ResultRow {
   metrics::PoseError error;            // of the estimated T_target_source
   metrics::PoseError reference_error;  // of the estimated T_reference_source (= error when target is the reference)
   metrics::SymmetricPointToPlaneError point_to_plane;
+  // The metric's floor: the same points and settings with the source moved by the truth.
+  metrics::SymmetricPointToPlaneError truth_point_to_plane;
+  bool success = false;  // error within the experiment's success thresholds
 };
 
 // What the truth and the clouds of one registered pair say beyond the per-method rows.

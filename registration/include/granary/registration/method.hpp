@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "granary/registration/cloud.hpp"
+#include "granary/registration/convergence.hpp"
 #include "granary/registration/native_settings.hpp"
 #include "granary/registration/se3.hpp"
 
@@ -41,6 +42,7 @@ struct RegistrationSettings {
   double min_inlier_ratio = 0.3;  // below this share of source points within max correspondence
                                   // distance of the target, the result is not converged
   NativeSettings native;          // gicp_native and p2plane_native only
+  ConvergenceSettings convergence;  // the verdict the pipeline gives each result
 
   // Throws std::invalid_argument naming the field.
   void validate() const;
@@ -48,8 +50,9 @@ struct RegistrationSettings {
 
 struct RegistrationResult {
   Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();
-  bool converged = false;
-  std::string status;  // why: "converged", "iteration cap, converged", "too few inliers", ...
+  bool converged = false;  // verdict == kConverged
+  Verdict verdict = Verdict::kNotConverged;
+  std::string status;  // why: "converged", "too few inliers", "correction beyond the initial-error prior", ...
   int iterations = 0;
   double fitness_m2 = 0.0;     // mean squared distance of inlier correspondences
   double inlier_rmse_m = 0.0;  // sqrt of fitness_m2
@@ -58,6 +61,8 @@ struct RegistrationResult {
   // The native engine's Gauss-Newton Hessian at the solution (rotation-first tangent, right
   // perturbation of T_target_source, se3.hpp), for bounds and degeneracy; none for PCL's methods.
   std::optional<Matrix6d> hessian;
+  // What the pipeline's verdict rests on (convergence.hpp); absent for a bare register_pair.
+  std::optional<ConvergenceEvidence> evidence;
 };
 
 // Registers source onto target starting from T_target_source_init. Never throws for numerical

@@ -35,7 +35,7 @@ enum class CropMode {
 std::string to_string(CropMode mode);  // "boxes", "auto", "none"
 
 struct PipelineSettings {
-  // The star's centre: "auto" (by overlap, the paper's finding), "by-density", or a sensor name.
+  // The star's centre: "auto" (by overlap), "by-density", or a sensor name.
   std::string reference = kReferenceAuto;
   CropMode crop = CropMode::kAuto;
   // Overlap box of each source sensor's pair, in the base frame (the paper's crop ranges).

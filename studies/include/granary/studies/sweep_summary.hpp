@@ -9,9 +9,28 @@
 
 namespace granary::studies {
 
+// A result succeeds when its errors against truth are at most both: the default experiment's
+// success thresholds (experiment.hpp). The convergence flag plays no part.
 struct SuccessCriterion {
-  double max_rotation_deg = 1.0;  // a trial succeeds when converged and below both
+  double max_rotation_deg = 0.5;
   double max_translation_m = 0.05;
+};
+
+// A share with its 95% Wilson score interval (z = 1.96); NaN bounds for no trials.
+struct Rate {
+  std::size_t hits = 0;
+  std::size_t trials = 0;
+  double rate() const;
+  double low() const;
+  double high() const;
+};
+
+// The truth-free convergence flag as a classifier of success, per method over the whole study:
+// precision = successes among the flagged, recall = flagged among the successes.
+struct FlagAgreement {
+  std::string method;
+  Rate precision;
+  Rate recall;
 };
 
 struct CellSummary {
@@ -24,6 +43,7 @@ struct CellSummary {
   double translation_median_m = 0.0, translation_p90_m = 0.0, translation_max_m = 0.0;
   double point_to_plane_median_m = 0.0;
   double success_rate = 0.0;
+  Rate success;  // the same share with its interval
   double time_median_ms = 0.0;
 };
 
@@ -35,6 +55,7 @@ struct SweepSummary {
   std::vector<std::string> swept_fields;
   std::vector<std::string> evaluation;  // the metrics the trials computed; empty for an older store
   std::vector<CellSummary> rows;
+  std::vector<FlagAgreement> flags;  // per method
   bool partial() const { return trials_finished < trials_total; }
 };
 
