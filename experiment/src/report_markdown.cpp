@@ -162,15 +162,16 @@ void truth_section(std::ostringstream& out, const ExperimentOutcome& o) {
       << "Success: rotation error at most " << num(core::rad_to_deg(o.config.success.max_rotation_rad), 2)
       << " deg and translation error at most " << num(o.config.success.max_translation_m, 3)
       << " m. Converged: the truth-free verdict (docs/metrics.md#convergence-verdict).\n\n"
-      << "| Pair | Method | Success | Converged | Rotation (deg) | Roll / pitch / yaw (deg) | Translation (m) | x / y / z (m) | "
+      << "| Pair | Method | Success | Converged | Rotation (deg) | Roll / pitch / yaw (deg) | Translation (m) | x / y "
+         "/ z (m) | "
          "Initial rotation (deg) | Initial translation (m) |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : o.rows) {
     out << "| " << r.pair_kind << ": " << r.registration.source << " -> " << r.registration.target << " | "
         << registration::display_name(r.registration.method) << " | " << (r.success ? "yes" : "no") << " | "
-        << (r.registration.result.converged ? "yes" : registration::to_string(r.registration.result.verdict) + " (" +
-                                                            r.registration.result.status + ")")
-        << " | "
-        << num(r.error.rotation_deg(), 4) << " | " << triple(r.error.rpy_deg(), 4) << " | "
+        << (r.registration.result.converged
+                ? "yes"
+                : registration::to_string(r.registration.result.verdict) + " (" + r.registration.result.status + ")")
+        << " | " << num(r.error.rotation_deg(), 4) << " | " << triple(r.error.rpy_deg(), 4) << " | "
         << num(r.error.translation_m, 4) << " | " << triple(r.error.xyz_m, 4) << " | "
         << num(r.initial_error.rotation_deg(), 3) << " | " << num(r.initial_error.translation_m, 4) << " |\n";
   }

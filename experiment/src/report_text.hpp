@@ -32,7 +32,8 @@ inline void put_point_to_plane(nlohmann::json& r, const metrics::SymmetricPointT
 inline void put_point_to_plane_floor(nlohmann::json& r, const metrics::SymmetricPointToPlaneError& e,
                                      const metrics::SymmetricPointToPlaneError& truth) {
   r["point_to_plane_source_to_target_truth_m"] = number_or_null(truth.source_to_target.mean_m);
-  r["point_to_plane_source_to_target_excess_m"] = number_or_null(e.source_to_target.mean_m - truth.source_to_target.mean_m);
+  r["point_to_plane_source_to_target_excess_m"] =
+      number_or_null(e.source_to_target.mean_m - truth.source_to_target.mean_m);
   r["point_to_plane_truth_m"] = number_or_null(truth.symmetric.mean_m);
   r["point_to_plane_excess_m"] = number_or_null(e.symmetric.mean_m - truth.symmetric.mean_m);
 }

@@ -102,8 +102,8 @@ ConvergenceEvidence convergence_evidence(const Cloud& source_base, const Cloud& 
   e.plane_residual_median_m = std::numeric_limits<double>::quiet_NaN();
   e.plane_inlier_ratio = std::numeric_limits<double>::quiet_NaN();
   if (residuals.empty()) return e;
-  const auto inliers = std::count_if(residuals.begin(), residuals.end(),
-                                     [&](double r) { return r <= s.plane_inlier_distance_m; });
+  const auto inliers =
+      std::count_if(residuals.begin(), residuals.end(), [&](double r) { return r <= s.plane_inlier_distance_m; });
   e.plane_inlier_ratio = static_cast<double>(inliers) / static_cast<double>(residuals.size());
   const auto mid = residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() / 2);
   std::nth_element(residuals.begin(), mid, residuals.end());

@@ -23,7 +23,6 @@ const SensorCloud& sensor_named(const std::vector<SensorCloud>& sensors, const s
   throw PipelineError("no sensor named '" + name + "'");
 }
 
-
 // A result register_pair accepted gets the truth-free verdict of convergence.hpp; one it
 // rejected (no finite transform, too few inliers) stays rejected.
 void judge_result(const PreparedPair& pair, const SensorCloud& source, const SensorCloud& target,

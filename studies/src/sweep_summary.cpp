@@ -65,8 +65,9 @@ double wilson_bound(const Rate& r, double sign) {
 
 std::string flags_text(const SweepSummary& s) {
   if (s.flags.empty()) return "";
-  std::string out = "Converged flag against success (precision: successes among the flagged; recall: flagged "
-                    "among the successes; 95% Wilson intervals):\n";
+  std::string out =
+      "Converged flag against success (precision: successes among the flagged; recall: flagged "
+      "among the successes; 95% Wilson intervals):\n";
   for (const auto& f : s.flags) {
     out += "  " + f.method + ": precision " + rate_text(f.precision) + " (" + std::to_string(f.precision.hits) + "/" +
            std::to_string(f.precision.trials) + "), recall " + rate_text(f.recall) + " (" +
@@ -125,7 +126,8 @@ SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& suc
     a.p2pl.push_back(r.point_to_plane_error_m);
     a.time.push_back(r.time_ms);
     // NaN compares false: an error that could not be computed is no success.
-    const bool ok = r.rotation_error_deg <= success.max_rotation_deg && r.translation_error_m <= success.max_translation_m;
+    const bool ok =
+        r.rotation_error_deg <= success.max_rotation_deg && r.translation_error_m <= success.max_translation_m;
     a.ok += ok;
     FlagAgreement& f = flags[r.method];
     f.method = r.method;
@@ -199,8 +201,7 @@ std::string summary_csv(const SweepSummary& s) {
         << num(c.rotation_p90_deg, 6) << "," << num(c.rotation_max_deg, 6) << "," << num(c.translation_median_m, 6)
         << "," << num(c.translation_p90_m, 6) << "," << num(c.translation_max_m, 6) << ","
         << num(c.point_to_plane_median_m, 6) << "," << num(c.success_rate, 4) << "," << num(c.success.low(), 4) << ","
-        << num(c.success.high(), 4) << "," << num(c.time_median_ms, 3)
-        << "\n";
+        << num(c.success.high(), 4) << "," << num(c.time_median_ms, 3) << "\n";
   }
   return out.str();
 }
@@ -219,8 +220,8 @@ std::string summary_markdown(const SweepSummary& s, const std::vector<std::strin
   for (const auto& c : s.rows) {
     out << "| " << c.cell << " | " << params_text(c.params) << " | " << c.sensor << " | " << c.method << " | "
         << c.trials << " | " << num(c.rotation_median_deg, 3) << " | " << num(c.rotation_p90_deg, 3) << " | "
-        << num(c.translation_median_m, 4) << " | " << num(c.translation_p90_m, 4) << " | "
-        << rate_text(c.success) << " | " << num(c.time_median_ms, 1) << " |\n";
+        << num(c.translation_median_m, 4) << " | " << num(c.translation_p90_m, 4) << " | " << rate_text(c.success)
+        << " | " << num(c.time_median_ms, 1) << " |\n";
   }
   out << "\n" << flags_text(s);
   return out.str();

@@ -41,8 +41,10 @@ void check_markdown(const fs::path& dir) {
   for (const char* row : {"| ICP |", "| Point-to-Plane ICP |", "| NDT |", "| GICP |"}) {
     EXPECT_NE(md.find(row), std::string::npos) << row;
   }
-  EXPECT_NE(md.find("sparse-dense (front -> top): Point-to-Plane Error (m)"), std::string::npos);
-  EXPECT_NE(md.find("sparse-sparse (rear -> top): Point-to-Plane Error (m)"), std::string::npos);
+  EXPECT_NE(md.find("sparse-dense (front -> top): One-way (m, the paper's)"), std::string::npos);
+  EXPECT_NE(md.find("sparse-sparse (rear -> top): One-way (m, the paper's)"), std::string::npos);
+  EXPECT_NE(md.find("The metric's floor"), std::string::npos);
+  EXPECT_NE(md.find("| Pair | Method | Success | Converged |"), std::string::npos);
   // The second table: walls and grain for both pairs.
   EXPECT_NE(md.find("| sparse-dense: front -> top | Plane 1 (Wall) |"), std::string::npos) << md;
   EXPECT_NE(md.find("(Grain)"), std::string::npos);
@@ -88,6 +90,14 @@ void check_json(const fs::path& dir) {
     EXPECT_GT(reverse, 0.0) << r["sensor"] << " " << r["method"];
     EXPECT_NEAR(r["point_to_plane_error_m"].get<double>(), 0.5 * (forward + reverse), 1e-12) << r["method"];
     EXPECT_GT(r["point_to_plane_scored_points"].get<std::size_t>(), r["source_points"].get<std::size_t>() / 2);
+    // The floor: the truth scored on the same points, and the excess over it.
+    const double floor = r["point_to_plane_truth_m"].get<double>();
+    EXPECT_GT(floor, 0.0) << r["method"];
+    EXPECT_NEAR(r["point_to_plane_excess_m"].get<double>(), r["point_to_plane_error_m"].get<double>() - floor, 1e-12);
+    // Success is the truth's verdict: within 0.5 deg and 5 cm.
+    EXPECT_EQ(r["success"].get<bool>(),
+              r["rotation_error_deg"].get<double>() <= 0.5 && r["translation_error_m"].get<double>() <= 0.05)
+        << r["method"];
   }
   for (const auto& pair : report["planar_consistency"]) {
     std::set<std::string> labels;

@@ -29,7 +29,7 @@ struct ConvergenceSettings {
   double plane_reach_m = 0.5;
   double plane_inlier_distance_m = 0.017;
   double min_plane_inlier_ratio = 0.5;  // the median residual
-  std::size_t min_scored_points = 50;  // fewer scored points: the verdict is unknown
+  std::size_t min_scored_points = 50;   // fewer scored points: the verdict is unknown
 
   // Throws std::invalid_argument naming the field.
   void validate() const;

@@ -39,9 +39,9 @@ struct RegistrationSettings {
   // (docs/registration.md, experiments/sweeps/ndt_resolution.yaml).
   double ndt_resolution_m = 2.0;
   double ndt_step_size_m = 0.1;
-  double min_inlier_ratio = 0.3;  // below this share of source points within max correspondence
-                                  // distance of the target, the result is not converged
-  NativeSettings native;          // gicp_native and p2plane_native only
+  double min_inlier_ratio = 0.3;    // below this share of source points within max correspondence
+                                    // distance of the target, the result is not converged
+  NativeSettings native;            // gicp_native and p2plane_native only
   ConvergenceSettings convergence;  // the verdict the pipeline gives each result
 
   // Throws std::invalid_argument naming the field.
