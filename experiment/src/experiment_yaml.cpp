@@ -59,6 +59,13 @@ sim::SensorMount read_sensor(core::MapReader& r) {
   return s;
 }
 
+// evaluation.success_*: the truth thresholds of a result's `success`.
+void read_success(core::MapReader& evaluation, SuccessThresholds& s) {
+  s.max_rotation_rad =
+      core::deg_to_rad(evaluation.positive("success_rotation_deg", core::rad_to_deg(s.max_rotation_rad)));
+  s.max_translation_m = evaluation.positive("success_translation_m", s.max_translation_m);
+}
+
 ExperimentConfig parse_document(const YAML::Node& root, const std::string& source) {
   ExperimentConfig c = default_experiment();
   c.source = source;
@@ -132,9 +139,7 @@ ExperimentConfig parse_document(const YAML::Node& root, const std::string& sourc
     evaluation.fail("bound_min_incidence_cos", "expected a cosine in [0, 1]");
   }
   c.accuracy_bound.degeneracy_ratio = evaluation.positive("degeneracy_ratio", c.accuracy_bound.degeneracy_ratio);
-  c.success.max_rotation_rad =
-      core::deg_to_rad(evaluation.positive("success_rotation_deg", core::rad_to_deg(c.success.max_rotation_rad)));
-  c.success.max_translation_m = evaluation.positive("success_translation_m", c.success.max_translation_m);
+  read_success(evaluation, c.success);
   evaluation.reject_unknown();
 
   top.reject_unknown();
