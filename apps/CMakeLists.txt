@@ -11,7 +11,7 @@ add_executable(granary
   cloud_argument.cpp
   thread_option.cpp
 )
-target_link_libraries(granary PRIVATE granary_studies CLI11::CLI11 TBB::tbb)
+target_link_libraries(granary PRIVATE granary_studies granary_photo CLI11::CLI11 TBB::tbb)
 granary_target_options(granary)
 # The executable sits at the top of build/, where the scripts and README expect it.
 set_target_properties(granary PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

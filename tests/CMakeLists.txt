@@ -42,6 +42,11 @@ granary_test_binary(sim_tests granary_sim
   sim/random_test.cpp
   sim/rig_test.cpp
   sim/render_test.cpp)
+granary_test_binary(photo_tests granary_photo
+  photo/camera_test.cpp
+  photo/network_test.cpp
+  photo/fine_registration_test.cpp
+  photo/photo_pipeline_test.cpp)
 granary_test_binary(registration_tests granary_registration
   registration/method_test.cpp
   registration/native_engine_test.cpp

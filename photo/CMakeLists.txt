@@ -1,0 +1,15 @@
+# The imagery network and its fine registration against a reference cloud (docs/photo.md).
+add_library(granary_photo
+  src/camera.cpp
+  src/network.cpp
+  src/reference_cloud.cpp
+  src/triangulation.cpp
+  src/coarse_start.cpp
+  src/cloud_planes.cpp
+  src/fine_registration.cpp
+  src/photo_experiment.cpp
+  src/photo_report.cpp)
+target_include_directories(granary_photo PUBLIC include)
+target_link_libraries(granary_photo PUBLIC granary_core granary_scenes granary_sim Eigen3::Eigen Ceres::ceres
+                      PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json)
+granary_target_options(granary_photo)

@@ -1,0 +1,53 @@
+// Fine registration of an imagery network to a reference cloud (Eslami & Saadatseresht 2021):
+// tie points pulled onto planes fitted to their nearest cloud points inside a bundle adjustment
+// of EOPs, IOPs, APs and tie points, the datum coming from the cloud alone.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "granary/photo/cloud_planes.hpp"
+#include "granary/photo/coarse_start.hpp"
+
+namespace granary::photo {
+
+struct FineSettings {
+  PlaneFitSettings plane_fit;
+  double normal_limit_deg = 15.0;  // tie plane against cloud plane: beyond it a tie point is gross
+  double residual_limit_px = 2.5;  // an image residual beyond it (5 sigma of 0.5 px) marks a gross tie point
+  double pixel_sigma_px = 0.5;
+  double plane_sigma_m = 0.0011;       // 5 mm range noise over 20 neighbours
+  double huber_sigmas = 3.0;           // the robust loss bends beyond this many sigmas
+  double correction_rmse_stop = 0.01;  // the paper's threshold, on the object corrections in GSD
+  double distance_stop_m = 0.0;        // stop when the mean tie-point-to-plane distance is below it
+  int max_rounds = 8;
+  int max_iterations = 100;  // of each bundle adjustment
+  int threads = 1;
+};
+
+enum class Removal { kKept = 0, kNormal = 1, kResidual = 2 };
+
+struct FineResult {
+  NetworkEstimate estimate;
+  std::vector<Removal> removed;  // per tie point
+  int rounds = 0;
+  bool converged = false;
+  std::string reason;
+  int planes_used = 0;
+  double mean_plane_distance_m = 0.0;
+  double image_rmse_px = 0.0;            // per coordinate, kept observations
+  double predicted_image_rmse_px = 0.0;  // sigma * sqrt(redundancy / observations)
+};
+
+// The paper's step 4: false when the tie plane's normal and the cloud plane's differ by more than
+// the limit.
+bool passes_normal_test(const Eigen::Vector3d& tie_plane_normal, const LocalPlane& cloud_plane, double limit_deg);
+
+// The tie plane's normal from the neighbours' triangulation through CAMERAS at POINT.
+bool tie_plane_normal(const CameraSet& cameras, const TiePoint& tie, const Eigen::Vector3d& point,
+                      Eigen::Vector3d* normal);
+
+FineResult fine_registration(const Network& network, const CloudPlanes& cloud, const NetworkEstimate& start,
+                             const FineSettings& settings);
+
+}  // namespace granary::photo
