@@ -19,9 +19,11 @@ CoarseSettings coarse_settings(const NetworkSettings& network) {
   s.nominal.k1 = s.nominal.k2 = s.nominal.k3 = s.nominal.p1 = s.nominal.p2 = 0.0;
   // The marked focal length: the true principal distance to the nearest tenth of a millimetre.
   s.nominal.principal_distance_m = std::round(network.camera.principal_distance_m * 1e4) / 1e4;
-  if (network.preset == NetworkPreset::kUav) {
-    s.position_sigma_m = 0.3;  // GNSS
-    s.attitude_sigma_deg = 0.5;
+  if (network.preset == NetworkPreset::kUav) {  // GNSS
+    s.datum_position_sigma_m = 0.3;
+    s.datum_attitude_sigma_deg = 0.2;
+    s.position_sigma_m = 0.15;
+    s.attitude_sigma_deg = 0.2;
   }
   return s;
 }
@@ -38,8 +40,19 @@ NetworkEstimate coarse_start(const Network& network, const CoarseSettings& s) {
   CameraSet& cameras = estimate.cameras;
   cameras.camera = s.nominal;
   cameras.iop = iop_block_of(s.nominal);
-  for (std::size_t i = 0; i < network.T_world_camera.size(); ++i) {
-    const Eigen::Isometry3d& T = network.T_world_camera[i];
+  // The datum error: a shift and a turn about the cameras' centroid, the same for every image.
+  const std::size_t n = network.T_world_camera.size();
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero(), shift, turn;
+  for (const Eigen::Isometry3d& T : network.T_world_camera) centroid += T.translation() / static_cast<double>(n);
+  for (int k = 0; k < 3; ++k) {
+    shift[k] = s.datum_position_sigma_m * core::standard_normal(s.seed, 6 * n + k);
+    turn[k] = s.datum_attitude_sigma_deg * core::kPi / 180.0 * core::standard_normal(s.seed, 6 * n + 3 + k);
+  }
+  Eigen::Isometry3d T_coarse_world = Eigen::Isometry3d::Identity();
+  if (turn.norm() > 0.0) T_coarse_world.linear() = Eigen::AngleAxisd(turn.norm(), turn.normalized()).toRotationMatrix();
+  T_coarse_world.translation() = centroid + shift - T_coarse_world.linear() * centroid;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Isometry3d T = T_coarse_world * network.T_world_camera[i];
     Eigen::Vector3d dp, da;
     for (int k = 0; k < 3; ++k) {
       dp[k] = s.position_sigma_m * core::standard_normal(s.seed, 6 * i + k);

@@ -76,17 +76,23 @@ double image_residuals(const Network& net, const FineSettings& s, const NetworkE
   return sum2;
 }
 
-// Steps 2-4: each kept tie point's cloud plane, and the normal test.
+// Steps 2-4: each kept tie point's cloud plane, and the normal test. A plane that fails the test is
+// not used this round (the point may still be far from its own surface); the tie points whose
+// planes fail in the last round are the gross ones it removes.
 std::vector<LocalPlane> cloud_planes_of(const Network& net, const CloudPlanes& cloud, const NetworkEstimate& e,
-                                        const FineSettings& s, bool normal_test, std::vector<Removal>* removed) {
+                                        const FineSettings& s, const std::vector<Removal>& removed,
+                                        std::vector<bool>* failed) {
   std::vector<LocalPlane> planes(net.tie_points.size());
   for (std::size_t t = 0; t < net.tie_points.size(); ++t) {
-    if ((*removed)[t] != Removal::kKept) continue;
+    (*failed)[t] = false;
+    if (removed[t] != Removal::kKept) continue;
     planes[t] = cloud.fit(e.points_m[t], s.plane_fit);
     Eigen::Vector3d n;
-    if (normal_test && planes[t].valid && tie_plane_normal(e.cameras, net.tie_points[t], e.points_m[t], &n) &&
-        !passes_normal_test(n, planes[t], s.normal_limit_deg))
-      (*removed)[t] = Removal::kNormal;
+    if (planes[t].valid && tie_plane_normal(e.cameras, net.tie_points[t], e.points_m[t], &n) &&
+        !passes_normal_test(n, planes[t], s.normal_limit_deg)) {
+      planes[t].valid = false;
+      (*failed)[t] = true;
+    }
   }
   return planes;
 }
@@ -114,8 +120,9 @@ FineResult fine_registration(const Network& net, const CloudPlanes& cloud, const
   result.estimate = start;
   result.removed.assign(net.tie_points.size(), Removal::kKept);
   NetworkEstimate& e = result.estimate;
+  std::vector<bool> failed(net.tie_points.size(), false);
   for (result.rounds = 0; result.rounds < s.max_rounds; ++result.rounds) {
-    const std::vector<LocalPlane> planes = cloud_planes_of(net, cloud, e, s, result.rounds > 0, &result.removed);
+    const std::vector<LocalPlane> planes = cloud_planes_of(net, cloud, e, s, result.removed, &failed);
     double distance_sum = 0.0;
     int valid = 0;
     for (std::size_t t = 0; t < planes.size(); ++t) {
@@ -155,6 +162,9 @@ FineResult fine_registration(const Network& net, const CloudPlanes& cloud, const
     }
   }
   if (!result.converged) result.reason = "round limit reached";
+  for (std::size_t t = 0; t < failed.size(); ++t) {
+    if (failed[t] && result.removed[t] == Removal::kKept) result.removed[t] = Removal::kNormal;
+  }
   return result;
 }
 

@@ -106,6 +106,7 @@ void NetworkSettings::validate() const {
   if (!(max_range_m > 0.0)) fail("network.max_range_m", "expected a positive distance in metres");
   if (tie_point_count < 10) fail("tie_points.count", "expected at least 10");
   if (check_point_count < 0) fail("check_points.count", "expected a count >= 0");
+  if (!(steep_fraction >= 0.0 && steep_fraction <= 0.9)) fail("tie_points.steep_fraction", "expected [0, 0.9]");
   if (min_images < 2) fail("tie_points.min_images", "expected at least 2");
   if (!(incidence_limit_deg > 0.0 && incidence_limit_deg < 90.0))
     fail("tie_points.incidence_limit_deg", "expected degrees in (0, 90)");
@@ -130,6 +131,8 @@ NetworkSettings preset_settings(NetworkPreset preset) {
     s.camera.principal_distance_m = 5.4e-3;
     s.incidence_limit_deg = 75.0;
     s.max_range_m = 15.0;
+    s.steep_fraction = 0.3;
+    s.tie_plane_offset_gsd = 12.0;  // 0.3 m: the equipment's faces are 2-3 m wide
   }
   // The true camera is not the nominal one the coarse start assumes (coarse_start.hpp).
   s.camera.x0_m = 12.0 * s.camera.pixel_pitch_m;
@@ -237,16 +240,21 @@ Network simulate_network(const NetworkSettings& settings, const sim::RayCaster& 
   const std::size_t ties = settings.tie_point_count, checks = settings.check_point_count;
   const double offset_m = settings.tie_plane_offset_gsd * net.gsd_m;
   std::uint64_t serial = 0;
+  std::size_t level_count = 0;
+  const auto level_quota = static_cast<std::size_t>(std::ceil((1.0 - settings.steep_fraction) * (ties + checks)));
   for (std::uint64_t a = 0; a < 200 * (ties + checks); ++a) {
     if (net.tie_points.size() >= ties && net.check_points.size() >= checks) break;
     TiePoint tie;
     if (!candidate(sampler, pick, a, offset_m, &tie)) continue;
+    const bool steep = std::abs(tie.normal.z()) < std::sqrt(0.5);
+    if (!steep && level_count >= level_quota) continue;
     observe(sampler, &tie);
     if (static_cast<int>(tie.observations.size()) < settings.min_images) continue;
     // Every fourth point is a check point until there are enough of them.
     const bool check = net.check_points.size() < checks && (serial % 4 == 3 || net.tie_points.size() >= ties);
     if (!check && net.tie_points.size() >= ties) continue;
     add_noise(settings, noise, gross, serial++, !check, &tie);
+    level_count += !steep;
     (check ? net.check_points : net.tie_points).push_back(std::move(tie));
   }
   return net;

@@ -16,7 +16,7 @@ void derive_settings(PhotoExperiment* e) {
   FineSettings& f = e->fine;
   f.pixel_sigma_px = std::max(n.pixel_noise_px, 0.1);
   f.residual_limit_px = std::max(5.0 * n.pixel_noise_px, 1.0);
-  f.plane_fit.max_radius_m = n.preset == NetworkPreset::kUav ? 0.5 : 0.1;
+  f.plane_fit.max_radius_m = n.preset == NetworkPreset::kUav ? 1.5 : 0.1;
   // Pure range noise fits with an RMS near its sigma; twice that is an edge or a corner.
   f.plane_fit.max_rms_m = 2.0 * noise_m + 2e-4;
   f.plane_sigma_m = std::max(noise_m, 1e-3) / std::sqrt(static_cast<double>(f.plane_fit.neighbours));

@@ -32,6 +32,16 @@ TEST(PhotoPipeline, CloseRangeWithNoiseScoresLikeItsPrediction) {
   EXPECT_GE(r.gross_recall, 0.9);
 }
 
+// The shape of the paper's tables: coarse errors of tens of pixels, fine errors of a few.
+TEST(PhotoPipeline, UavCoarseErrorsAreTensOfPixelsAndFineOnesAFew) {
+  // Convergence is not asserted: in the sparse mobile-mapping cloud each round's new neighbours move
+  // the planes by more than the paper's 0.01 GSD stop (docs/photo.md).
+  const PhotoReport r = run(photo_experiment(NetworkPreset::kUav, 8));
+  EXPECT_GE(r.coarse_total_px.rmse, 10.0);
+  EXPECT_LE(r.coarse_total_px.rmse, 100.0);
+  EXPECT_LE(r.fine_total_px.rmse, 5.0);
+}
+
 TEST(PhotoPipeline, CloseRangeCoarseErrorsAreTensOfPixelsAndFineOnesAFew) {
   const PhotoReport r = run(photo_experiment(NetworkPreset::kCloseRange, 9));
   EXPECT_GE(r.coarse_total_px.rmse, 10.0);

@@ -11,16 +11,20 @@
 
 namespace granary::photo {
 
+// The errors of a coarse orientation: one datum error common to the whole network (a GCP survey's
+// or a GNSS run's bias) and an error of each image's own.
 struct CoarseSettings {
-  double position_sigma_m = 0.02;    // per axis, of each projection centre
-  double attitude_sigma_deg = 0.15;  // per axis, of each attitude
-  Camera nominal;                    // the lens' nominal interior: the free adjustment's start
+  double datum_position_sigma_m = 0.018;   // per axis, shared by every projection centre
+  double datum_attitude_sigma_deg = 0.05;  // per axis, the network turned about its centroid
+  double position_sigma_m = 0.01;          // per axis, of each projection centre
+  double attitude_sigma_deg = 0.05;        // per axis, of each attitude
+  Camera nominal;                          // the lens' nominal interior: the free adjustment's start
   double pixel_sigma_px = 0.5;
   std::uint64_t seed = 1;
 };
 
-// Defaults tuned on seed 1000 to the paper's coarse errors (docs/photo.md): GCP-level positions
-// for close range, GNSS-level for the UAV.
+// Defaults chosen to give the paper's coarse errors (docs/photo.md): GCP-level positions for
+// close range, GNSS-level for the UAV.
 CoarseSettings coarse_settings(const NetworkSettings& network);
 
 // The tie points' estimates, one per tie point of the network (index for index).

@@ -20,7 +20,7 @@ struct FineSettings {
   double huber_sigmas = 3.0;           // the robust loss bends beyond this many sigmas
   double correction_rmse_stop = 0.01;  // the paper's threshold, on the object corrections in GSD
   double distance_stop_m = 0.0;        // stop when the mean tie-point-to-plane distance is below it
-  int max_rounds = 8;
+  int max_rounds = 10;
   int max_iterations = 100;  // of each bundle adjustment
   int threads = 1;
 };

@@ -29,6 +29,9 @@ struct NetworkSettings {
   int tie_point_count = 300;
   int check_point_count = 100;
   int min_images = 3;
+  // The least share of tie points on steep faces (more than 45 degrees from level): the cloud's
+  // datum needs planes of every orientation, and a nadir block sees mostly the floor.
+  double steep_fraction = 0.0;
   double incidence_limit_deg = 70.0;    // between the viewing ray and the surface normal
   double pixel_noise_px = 0.5;          // sigma of each image coordinate
   double gross_fraction = 0.05;         // tie points with one mismatched image
