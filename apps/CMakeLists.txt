@@ -8,6 +8,7 @@ add_executable(granary
   cmd_simulate.cpp
   cmd_evaluate.cpp
   cmd_scene.cpp
+  cmd_photo.cpp
   cloud_argument.cpp
   thread_option.cpp
 )

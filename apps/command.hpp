@@ -44,4 +44,7 @@ Command add_evaluate_command(CLI::App& app);
 // `granary scene generate|info|render ...` (docs/cli.md)
 Command add_scene_command(CLI::App& app);
 
+// `granary photo [EXPERIMENT.yaml] [--out DIR] [--seed N]` (docs/photo.md)
+Command add_photo_command(CLI::App& app);
+
 }  // namespace granary::apps

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       add_run_command(app),      add_register_command(app),  add_sweep_command(app),
       add_merge_command(app),    add_summarize_command(app), add_check_command(app),
       add_simulate_command(app), add_evaluate_command(app),  add_scene_command(app),
+      add_photo_command(app),
   };
 
   try {

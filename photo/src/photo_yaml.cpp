@@ -1,0 +1,83 @@
+#include "granary/photo/photo_yaml.hpp"
+
+#include "granary/core/config_reader.hpp"
+#include "granary/core/yaml_text.hpp"
+
+namespace granary::photo {
+namespace {
+
+void read_network(core::MapReader& top, NetworkSettings* n) {
+  core::MapReader r = core::child_map(top, "network");
+  n->image_count = r.integer("image_count", n->image_count, 3, 500);
+  if (r.has("distance_m")) {
+    const std::vector<double> d = r.numbers("distance_m", 2);
+    if (!(d[0] > 0.0 && d[1] >= d[0])) r.fail("distance_m", "expected [min, max] metres with 0 < min <= max");
+    n->distance_min_m = d[0];
+    n->distance_max_m = d[1];
+  }
+  n->max_range_m = r.positive("max_range_m", n->max_range_m);
+  n->truth_k4 = r.number("truth_k4", n->truth_k4, -1.0, 1.0, "an r^8 coefficient in [-1, 1]");
+  r.reject_unknown();
+}
+
+void read_tie_points(core::MapReader& top, NetworkSettings* n) {
+  core::MapReader r = core::child_map(top, "tie_points");
+  n->tie_point_count = r.integer("count", n->tie_point_count, 10, 100000);
+  n->check_point_count = r.integer("check_points", n->check_point_count, 0, 100000);
+  n->min_images = r.integer("min_images", n->min_images, 2, 100);
+  n->incidence_limit_deg = r.number("incidence_limit_deg", n->incidence_limit_deg, 1.0, 89.0, "degrees in [1, 89]");
+  n->pixel_noise_px = r.non_negative("pixel_noise_px", n->pixel_noise_px);
+  n->gross_fraction = r.number("gross_fraction", n->gross_fraction, 0.0, 0.49, "a fraction in [0, 0.49]");
+  n->gross_shift_px = r.non_negative("gross_shift_px", n->gross_shift_px);
+  n->steep_fraction = r.number("steep_fraction", n->steep_fraction, 0.0, 0.9, "a fraction in [0, 0.9]");
+  r.reject_unknown();
+}
+
+void read_coarse(core::MapReader& top, CoarseSettings* c) {
+  core::MapReader r = core::child_map(top, "coarse");
+  c->datum_position_sigma_m = r.non_negative("datum_position_sigma_m", c->datum_position_sigma_m);
+  c->datum_attitude_sigma_deg = r.non_negative("datum_attitude_sigma_deg", c->datum_attitude_sigma_deg);
+  c->position_sigma_m = r.positive("position_sigma_m", c->position_sigma_m);
+  c->attitude_sigma_deg = r.positive("attitude_sigma_deg", c->attitude_sigma_deg);
+  r.reject_unknown();
+}
+
+void read_fine(core::MapReader& top, FineSettings* f) {
+  core::MapReader r = core::child_map(top, "fine");
+  f->normal_limit_deg = r.number("normal_limit_deg", f->normal_limit_deg, 0.1, 89.0, "degrees in [0.1, 89]");
+  f->max_rounds = r.integer("max_rounds", f->max_rounds, 1, 1000);
+  f->correction_rmse_stop = r.positive("correction_rmse_stop", f->correction_rmse_stop);
+  f->threads = r.integer("threads", f->threads, 1, 256);
+  r.reject_unknown();
+}
+
+}  // namespace
+
+PhotoExperiment photo_experiment_from_yaml(const std::string& yaml_text, const std::string& source) {
+  const YAML::Node root = core::parse_yaml(yaml_text, source);
+  core::MapReader top(source, root, "");
+  const std::string preset = top.text("preset", "close-range");
+  if (preset != "close-range" && preset != "uav")
+    top.fail("preset", "expected close-range or uav, got '" + preset + "'");
+  const auto seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0));
+  PhotoExperiment e = photo_experiment(preset == "uav" ? NetworkPreset::kUav : NetworkPreset::kCloseRange, seed);
+  e.scene = top.text("scene", e.scene);
+  read_network(top, &e.network);
+  read_tie_points(top, &e.network);
+  {
+    core::MapReader r = core::child_map(top, "reference");
+    e.scan.range_noise_m = r.non_negative("range_noise_m", e.scan.range_noise_m);
+    r.reject_unknown();
+  }
+  derive_settings(&e);  // the coarse and fine settings follow the network's; the file's own go on top
+  read_coarse(top, &e.coarse);
+  read_fine(top, &e.fine);
+  top.reject_unknown();
+  return e;
+}
+
+PhotoExperiment load_photo_experiment(const std::string& path) {
+  return photo_experiment_from_yaml(core::read_text_file(path, "photo experiment"), path);
+}
+
+}  // namespace granary::photo
