@@ -34,7 +34,7 @@ void read_native(core::MapReader& r, registration::NativeSettings& s) {
     r.fail("neighbourhood", "expected k or radius, got '" + neighbourhood + "'");
   s.covariance_radius_m = r.positive("covariance_radius_m", s.covariance_radius_m, 10.0);
   s.plane_epsilon = r.positive("plane_epsilon", s.plane_epsilon);
-  s.covariance_k = r.integer("covariance_k", s.covariance_k, 0);
+  s.covariance_k = r.integer("covariance_k", s.covariance_k, 0, 1000);
   s.max_normal_ambiguity = r.positive("max_normal_ambiguity", s.max_normal_ambiguity);
   s.reciprocal = r.boolean("reciprocal", s.reciprocal);
   core::validated(r, [&] { s.validate(); });
@@ -72,7 +72,8 @@ void read_registration(core::MapReader& r, registration::RegistrationSettings& s
 }
 
 void read_footprint(core::MapReader& r, registration::FootprintSettings& s) {
-  s.azimuth_bin_rad = core::deg_to_rad(r.positive("azimuth_bin_deg", core::rad_to_deg(s.azimuth_bin_rad)));
+  s.azimuth_bin_rad = core::deg_to_rad(r.number("azimuth_bin_deg", core::rad_to_deg(s.azimuth_bin_rad), 0.01, 90.0,
+                                                "a bin of 0.01 to 90 degrees (docs/limits.md)"));
   s.angular_margin_rad = core::deg_to_rad(r.non_negative("angular_margin_deg", core::rad_to_deg(s.angular_margin_rad)));
   s.range_margin_m = r.non_negative("range_margin_m", s.range_margin_m);
   core::validated(r, [&] { s.validate(); });

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct MalformedCase {
   std::string expected;  // text the one stderr line must hold: the file or option, or the field
   std::string args;
 };
+
+// Shown by name in ctest's list, not as the struct's bytes.
+void PrintTo(const MalformedCase& c, std::ostream* os) { *os << c.name; }
 
 const fs::path kMalformedDir = fs::path(GRANARY_SOURCE_DIR) / "tests" / "malformed";
 

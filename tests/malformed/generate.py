@@ -127,6 +127,8 @@ exp("scene_scalar.yaml", "scene: 3\n", "scene")
 exp("method_unknown.yaml", "pipeline: {methods: [icp, sift]}\n", "methods")
 exp("model_missing.yaml", sensors(top="model: nowhere.yaml"), "nowhere.yaml")
 exp("normal_k_huge.yaml", "pipeline: {registration: {normal_k: 1000000000}}\n", "normal_k")
+exp("native_k_huge.yaml", "pipeline: {registration: {native: {covariance_k: 100000000}}}\n", "covariance_k")
+exp("azimuth_bin_tiny.yaml", "pipeline: {overlap: {azimuth_bin_deg: 1.0e-9}}\n", "azimuth_bin_deg")
 exp("plane_k_huge.yaml", "evaluation: {plane_k: 1000000000}\n", "plane_k")
 exp("iterations_huge.yaml", "pipeline: {registration: {max_iterations: 2000000000}}\n", "max_iterations")
 exp("query_points_huge.yaml", "evaluation: {map_max_query_points: 2000000000}\n", "map_max_query_points")
@@ -186,6 +188,18 @@ case("opt_out_is_file", "afile", "run --out afile/sub")
 case("opt_unit_bad", "--unit", "scene info good.obj --unit parsec")
 w("good.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
 case("opt_base_frame_empty", "--base-frame", "register --cloud a=good.pcd --cloud b=good.pcd --base-frame '' --out out")
+
+# The fuzzers' findings (tests/fuzz/regressions), each through the command that reads its kind.
+REGRESSIONS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "regressions")
+for target in sorted(os.listdir(REGRESSIONS)) if os.path.isdir(REGRESSIONS) else []:
+    if not target.startswith("fuzz_mesh_"):
+        continue
+    for name in sorted(os.listdir(os.path.join(REGRESSIONS, target))):
+        if name == "face_colour_of_complex_face.ply":
+            continue  # a valid mesh with a face OpenMesh cannot add: it loads (the finding was a crash)
+        with open(os.path.join(REGRESSIONS, target, name), "rb") as src:
+            data = src.read()
+        mesh("fuzz_" + name, data, "fuzz_" + name)
 
 with open(os.path.join(out, "cases.txt"), "w") as f:
     for n, e, a in cases: f.write(f"{n}\t{e}\t{a}\n")

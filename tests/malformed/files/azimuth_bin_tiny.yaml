@@ -1,0 +1,1 @@
+pipeline: {overlap: {azimuth_bin_deg: 1.0e-9}}

@@ -1,0 +1,1 @@
+pipeline: {registration: {native: {covariance_k: 100000000}}}
