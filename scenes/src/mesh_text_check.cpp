@@ -105,22 +105,6 @@ void check_obj(const std::string& path) {
   if (faces == 0) fail(path, 0, "expected faces ('f' lines); the file has none");
 }
 
-// A binary OFF's counts (three 32-bit integers after the header line) against the file's size:
-// each vertex takes at least 12 bytes and each face at least 16.
-void check_binary_off_counts(std::ifstream& in, const std::string& path) {
-  std::uint32_t counts[3] = {0, 0, 0};
-  const auto at = static_cast<std::uint64_t>(in.tellg());
-  if (!in.read(reinterpret_cast<char*>(counts), sizeof counts)) fail(path, 0, "expected the counts after 'OFF BINARY'");
-  check_count_limit(counts[0], path, 0, "vertices");
-  check_count_limit(counts[1], path, 0, "faces");
-  const std::uint64_t needed = at + 12 + 12ull * counts[0] + 16ull * counts[1];
-  if (std::filesystem::file_size(path) < needed) {
-    fail(path, 0,
-         "declares " + std::to_string(counts[0]) + " vertices and " + std::to_string(counts[1]) +
-             " faces, which need at least " + std::to_string(needed) + " bytes; the file is shorter");
-  }
-}
-
 // OFF: "[ST][C][N][4]OFF" (counts on the same line or the next), counts, vertices, faces.
 void check_off(const std::string& path) {
   std::ifstream in(path);
@@ -138,7 +122,7 @@ void check_off(const std::string& path) {
   if (!next(w) || w[0].size() < 3 || w[0].compare(w[0].size() - 3, 3, "OFF") != 0) {
     fail(path, n, "expected an OFF header ('OFF', 'COFF', 'NOFF', ...)");
   }
-  if (w.size() > 1 && w[1] == "BINARY") return check_binary_off_counts(in, path);
+  if (w.size() > 1 && w[1] == "BINARY") return;  // check_off_header held its counts against the size
   if (w.size() > 1) {
     w.erase(w.begin());
   } else if (!next(w)) {
