@@ -9,6 +9,7 @@
 #include "granary/core/atomic_file.hpp"
 #include "granary/core/config_error.hpp"
 #include "granary/studies/axis_bias.hpp"
+#include "granary/studies/rig_summary.hpp"
 #include "granary/studies/store_merge.hpp"
 #include "granary/studies/sweep.hpp"
 #include "granary/studies/sweep_summary.hpp"
@@ -86,14 +87,18 @@ int run_summarize(const SummarizeArgs& a) {
   const std::vector<std::string> images = studies::plot_summary(s, a.dir);
   for (const auto& i : images) files.path(i);
   core::write_file_atomically(files.path("summary.md"), studies::summary_markdown(s, images));
-  const std::vector<studies::AxisBiasRow> bias = studies::axis_bias(
-      studies::ResultsStore((fs::path(a.dir) / "results.sqlite").string(), studies::StoreAccess::kReadOnly));
+  const studies::ResultsStore store((fs::path(a.dir) / "results.sqlite").string(), studies::StoreAccess::kReadOnly);
+  const std::vector<studies::AxisBiasRow> bias = studies::axis_bias(store);
   core::write_file_atomically(files.path("bias.csv"), studies::axis_bias_csv(bias));
   core::write_file_atomically(files.path("bias.md"), studies::axis_bias_markdown(s.name, bias));
+  const std::vector<studies::RigCellSummary> rig = studies::rig_summary(store, success);
+  core::write_file_atomically(files.path("rig.csv"), studies::rig_summary_csv(rig));
+  core::write_file_atomically(files.path("rig.md"), studies::rig_summary_markdown(s.name, rig));
   files.commit();
   const fs::path d(a.dir);
   std::cout << "\nwrote " << (d / "summary.csv").string() << ", " << (d / "summary.md").string() << ", "
-            << (d / "bias.csv").string() << ", " << (d / "bias.md").string();
+            << (d / "bias.csv").string() << ", " << (d / "bias.md").string() << ", " << (d / "rig.csv").string()
+            << ", " << (d / "rig.md").string();
   for (const auto& i : images) std::cout << ", " << (d / i).string();
   std::cout << "\n";
   return kExitOk;

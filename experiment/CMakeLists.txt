@@ -11,6 +11,7 @@ add_library(granary_experiment
   src/top_view.cpp
   src/report.cpp
   src/report_markdown.cpp
+  src/rig_errors.cpp
   src/run_completeness.cpp)
 # The built-in default experiment is experiments/default.yaml itself, compiled in.
 granary_embed_text(src/default_experiment.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_experiment.cpp

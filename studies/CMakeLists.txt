@@ -4,6 +4,7 @@ add_library(granary_studies
   src/results_store.cpp
   src/sweep_summary.cpp
   src/axis_bias.cpp
+  src/rig_summary.cpp
   src/regression_check.cpp
   src/slurm_job.cpp
   src/store_lock.cpp

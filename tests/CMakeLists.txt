@@ -75,13 +75,16 @@ granary_test_binary(experiment_tests granary_experiment
   experiment/evaluation_set_test.cpp
   experiment/native_gicp_test.cpp
   experiment/accuracy_bound_monte_carlo_test.cpp
-  experiment/fixed_point_test.cpp)
+  experiment/fixed_point_test.cpp
+  experiment/rig_errors_test.cpp
+  experiment/reference_rule_test.cpp)
 granary_test_binary(studies_tests granary_studies
   studies/sweep_spec_test.cpp
   studies/sweep_runner_test.cpp
   studies/results_store_test.cpp
   studies/sweep_summary_test.cpp
   studies/axis_bias_test.cpp
+  studies/rig_summary_test.cpp
   studies/regression_check_test.cpp
   studies/slurm_job_test.cpp
   studies/store_merge_test.cpp)

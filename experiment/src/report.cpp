@@ -15,6 +15,7 @@
 #include "granary/core/config_error.hpp"
 #include "granary/core/config_reader.hpp"
 #include "granary/core/pose.hpp"
+#include "granary/experiment/rig_errors.hpp"
 #include "granary/experiment/top_view.hpp"
 #include "granary/sim/lidar_simulator.hpp"
 #include "report_text.hpp"
@@ -263,6 +264,7 @@ nlohmann::json report_json(const ExperimentOutcome& o) {
   j["warnings"] = o.warnings;
   j["results"] = nlohmann::json::array();
   for (const auto& row : o.rows) j["results"].push_back(result_json(o, row));
+  j["rig_errors"] = rig_errors_json(rig_errors(o));
   add_pairs_json(o, j);
   add_maps_json(o, j);
   return j;
