@@ -97,7 +97,8 @@ granary_test_binary(apps_tests granary_studies
   apps/sweep_slurm_cli_test.cpp
   apps/store_safety_cli_test.cpp
   apps/disk_full_cli_test.cpp
-  apps/malformed_input_cli_test.cpp)
+  apps/malformed_input_cli_test.cpp
+  apps/summary_floor_cli_test.cpp)
 add_dependencies(apps_tests granary)
 
 # The layering (docs/conventions.md#layers): no #include or link reaches a layer above, and the

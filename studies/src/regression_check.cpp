@@ -30,6 +30,9 @@ double summary_metric(const CellSummary& c, const std::string& metric, bool& kno
   if (metric == "translation_p90_m") return c.translation_p90_m;
   if (metric == "translation_max_m") return c.translation_max_m;
   if (metric == "point_to_plane_median_m") return c.point_to_plane_median_m;
+  if (metric == "one_way_median_m") return c.one_way_median_m;
+  if (metric == "one_way_excess_median_m") return c.one_way_excess_median_m;
+  if (metric == "point_to_plane_excess_median_m") return c.point_to_plane_excess_median_m;
   if (metric == "success_rate") return c.success_rate;
   if (metric == "time_median_ms") return c.time_median_ms;
   known = false;

@@ -10,6 +10,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
 
 #include "granary/core/atomic_file.hpp"
 #include "granary/core/config_error.hpp"
@@ -50,6 +51,10 @@ std::string rate_text(const Rate& r) {
   return num(100.0 * r.rate(), 0) + "% [" + num(100.0 * r.low(), 0) + "-" + num(100.0 * r.high(), 0) + "%]";
 }
 
+const char* const kOneWayNote =
+    "1-way: the paper's point-to-plane error (source points on target planes; m), floor: the truth's own "
+    "score on the same points, exc: the excess over it per trial; medians over the trials.";
+
 // The Wilson score interval's centre and half-width at 95%.
 constexpr double kZ = 1.959963984540054;
 
@@ -74,6 +79,29 @@ std::string flags_text(const SweepSummary& s) {
            std::to_string(f.recall.hits) + "/" + std::to_string(f.recall.trials) + ")\n";
   }
   return out + "\n";
+}
+
+using CellKey = std::tuple<int, std::string, std::string>;  // cell, sensor, method
+
+// Per cell, sensor and method, from the trials' reports (the results table keeps the symmetric
+// error only): the one-way error, its truth floor and excess, the symmetric floor and excess.
+std::map<CellKey, std::array<std::vector<double>, 5>> point_to_plane_floors(const ResultsStore& store) {
+  static const char* const fields[5] = {
+      "point_to_plane_source_to_target_m", "point_to_plane_source_to_target_truth_m",
+      "point_to_plane_source_to_target_excess_m", "point_to_plane_truth_m", "point_to_plane_excess_m"};
+  std::map<CellKey, std::array<std::vector<double>, 5>> out;
+  for (const auto& [cell, report] : store.reports()) {
+    if (!report.contains("results") || !report["results"].is_array()) continue;
+    for (const auto& r : report["results"]) {
+      if (!r.contains(fields[0])) continue;  // the trial did not compute the point-to-plane error
+      auto& acc = out[{cell, r.value("sensor", ""), r.value("method", "")}];
+      for (int k = 0; k < 5; ++k) {
+        const bool number = r.contains(fields[k]) && r[fields[k]].is_number();
+        acc[k].push_back(number ? r[fields[k]].get<double>() : std::numeric_limits<double>::quiet_NaN());
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -137,6 +165,7 @@ SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& suc
     f.recall.hits += r.converged && ok;
   }
   for (const auto& [method, f] : flags) s.flags.push_back(f);
+  const auto floors = point_to_plane_floors(store);
   for (const auto& [key, a] : acc) {
     CellSummary c;
     c.cell = std::get<0>(key);
@@ -151,6 +180,14 @@ SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& suc
     c.translation_p90_m = quantile(a.trans, 0.9);
     c.translation_max_m = quantile(a.trans, 1.0);
     c.point_to_plane_median_m = quantile(a.p2pl, 0.5);
+    const auto f = floors.find(key);
+    if (f != floors.end()) {
+      c.one_way_median_m = quantile(f->second[0], 0.5);
+      c.one_way_truth_median_m = quantile(f->second[1], 0.5);
+      c.one_way_excess_median_m = quantile(f->second[2], 0.5);
+      c.point_to_plane_truth_median_m = quantile(f->second[3], 0.5);
+      c.point_to_plane_excess_median_m = quantile(f->second[4], 0.5);
+    }
     c.success_rate = c.trials ? double(a.ok) / double(c.trials) : 0.0;
     c.success = {a.ok, c.trials};
     c.time_median_ms = quantile(a.time, 0.5);
@@ -166,19 +203,21 @@ std::string summary_table(const SweepSummary& s) {
   if (s.trials_failed) out << ", " << s.trials_failed << " ended with an error";
   out << "\n\n" << evaluation_line(s);
   char line[512];
-  std::snprintf(line, sizeof line, "%-4s %-32s %-7s %-12s %5s %9s %9s %9s %9s %9s %-16s %9s\n", "cell", "params",
-                "sensor", "method", "n", "rot med", "rot p90", "rot max", "trans med", "trans p90", "success [95%]",
-                "time ms");
+  std::snprintf(line, sizeof line, "%-4s %-32s %-7s %-12s %5s %9s %9s %9s %9s %9s %9s %9s %9s %-16s %9s\n", "cell",
+                "params", "sensor", "method", "n", "rot med", "rot p90", "rot max", "trans med", "trans p90",
+                "1-way med", "floor med", "exc med", "success [95%]", "time ms");
   out << line;
   for (const auto& c : s.rows) {
-    std::snprintf(line, sizeof line, "%-4d %-32s %-7s %-12s %5zu %9s %9s %9s %9s %9s %-16s %9s\n", c.cell,
-                  params_text(c.params).substr(0, 32).c_str(), c.sensor.c_str(), c.method.c_str(), c.trials,
+    std::snprintf(line, sizeof line, "%-4d %-32s %-7s %-12s %5zu %9s %9s %9s %9s %9s %9s %9s %9s %-16s %9s\n",
+                  c.cell, params_text(c.params).substr(0, 32).c_str(), c.sensor.c_str(), c.method.c_str(), c.trials,
                   num(c.rotation_median_deg, 3).c_str(), num(c.rotation_p90_deg, 3).c_str(),
                   num(c.rotation_max_deg, 3).c_str(), num(c.translation_median_m, 4).c_str(),
-                  num(c.translation_p90_m, 4).c_str(), rate_text(c.success).c_str(), num(c.time_median_ms, 1).c_str());
+                  num(c.translation_p90_m, 4).c_str(), num(c.one_way_median_m, 4).c_str(),
+                  num(c.one_way_truth_median_m, 4).c_str(), num(c.one_way_excess_median_m, 4).c_str(),
+                  rate_text(c.success).c_str(), num(c.time_median_ms, 1).c_str());
     out << line;
   }
-  out << "\n" << flags_text(s);
+  out << "\n" << kOneWayNote << "\n\n" << flags_text(s);
   return out.str();
 }
 
@@ -187,8 +226,9 @@ std::string summary_csv(const SweepSummary& s) {
   out << "cell";
   for (const auto& f : s.swept_fields) out << "," << f;
   out << ",sensor,method,trials,rotation_median_deg,rotation_p90_deg,rotation_max_deg,translation_median_m,"
-         "translation_p90_m,translation_max_m,point_to_plane_median_m,success_rate,success_low,success_high,"
-         "time_median_ms\n";
+         "translation_p90_m,translation_max_m,point_to_plane_median_m,one_way_median_m,one_way_truth_median_m,"
+         "one_way_excess_median_m,point_to_plane_truth_median_m,point_to_plane_excess_median_m,success_rate,"
+         "success_low,success_high,time_median_ms\n";
   for (const auto& c : s.rows) {
     const auto p = nlohmann::json::parse(c.params, nullptr, false);
     out << c.cell;
@@ -200,7 +240,10 @@ std::string summary_csv(const SweepSummary& s) {
     out << "," << c.sensor << "," << c.method << "," << c.trials << "," << num(c.rotation_median_deg, 6) << ","
         << num(c.rotation_p90_deg, 6) << "," << num(c.rotation_max_deg, 6) << "," << num(c.translation_median_m, 6)
         << "," << num(c.translation_p90_m, 6) << "," << num(c.translation_max_m, 6) << ","
-        << num(c.point_to_plane_median_m, 6) << "," << num(c.success_rate, 4) << "," << num(c.success.low(), 4) << ","
+        << num(c.point_to_plane_median_m, 6) << "," << num(c.one_way_median_m, 6) << ","
+        << num(c.one_way_truth_median_m, 6) << "," << num(c.one_way_excess_median_m, 6) << ","
+        << num(c.point_to_plane_truth_median_m, 6) << "," << num(c.point_to_plane_excess_median_m, 6) << ","
+        << num(c.success_rate, 4) << "," << num(c.success.low(), 4) << ","
         << num(c.success.high(), 4) << "," << num(c.time_median_ms, 3) << "\n";
   }
   return out.str();
@@ -214,16 +257,18 @@ std::string summary_markdown(const SweepSummary& s, const std::vector<std::strin
          "intervals in brackets).\n\n"
       << evaluation_line(s);
   for (const auto& img : images) out << "![" << img << "](" << img << ")\n\n";
-  out << "| cell | params | sensor | method | n | rot median (deg) | rot p90 | trans median (m) | trans p90 | success "
-         "| time (ms) |\n";
-  out << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  out << "| cell | params | sensor | method | n | rot median (deg) | rot p90 | trans median (m) | trans p90 | 1-way "
+         "median (m) | 1-way floor | 1-way excess | success | time (ms) |\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : s.rows) {
     out << "| " << c.cell << " | " << params_text(c.params) << " | " << c.sensor << " | " << c.method << " | "
         << c.trials << " | " << num(c.rotation_median_deg, 3) << " | " << num(c.rotation_p90_deg, 3) << " | "
-        << num(c.translation_median_m, 4) << " | " << num(c.translation_p90_m, 4) << " | " << rate_text(c.success)
-        << " | " << num(c.time_median_ms, 1) << " |\n";
+        << num(c.translation_median_m, 4) << " | " << num(c.translation_p90_m, 4) << " | "
+        << num(c.one_way_median_m, 4) << " | " << num(c.one_way_truth_median_m, 4) << " | "
+        << num(c.one_way_excess_median_m, 4) << " | " << rate_text(c.success) << " | " << num(c.time_median_ms, 1)
+        << " |\n";
   }
-  out << "\n" << flags_text(s);
+  out << "\n" << kOneWayNote << "\n\n" << flags_text(s);
   return out.str();
 }
 

@@ -2,6 +2,7 @@
 // the summaries and the regression check are tested without running a simulation.
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -25,6 +26,11 @@ struct HandResult {
   double translation_error_m = 0.0;
   double point_to_plane_error_m = 0.0;
   double time_ms = 0.0;
+  // The paper's one-way error and the truth's scores on the same points (one-way, symmetric);
+  // NaN: the trial did not compute the point-to-plane error, and the report has no such fields.
+  double one_way_m = kNaN;
+  double one_way_truth_m = kNaN;
+  double truth_m = kNaN;
 };
 
 // A report.json holding these rows only (target "top", as in the default rig).
@@ -40,6 +46,14 @@ inline nlohmann::json report_of(const std::vector<HandResult>& rows) {
                        {"translation_error_m", r.translation_error_m},
                        {"point_to_plane_error_m", r.point_to_plane_error_m},
                        {"time_ms", r.time_ms}});
+    if (!std::isnan(r.one_way_m)) {
+      auto& row = results.back();
+      row["point_to_plane_source_to_target_m"] = r.one_way_m;
+      row["point_to_plane_source_to_target_truth_m"] = r.one_way_truth_m;
+      row["point_to_plane_source_to_target_excess_m"] = r.one_way_m - r.one_way_truth_m;
+      row["point_to_plane_truth_m"] = r.truth_m;
+      row["point_to_plane_excess_m"] = r.point_to_plane_error_m - r.truth_m;
+    }
   }
   return {{"results", results}};
 }

@@ -171,14 +171,17 @@ TEST(SweepSummaryTest, CsvShowsTheNumbers) {
   EXPECT_FALSE(std::getline(csv, extra));
   EXPECT_EQ(header,
             "cell,pipeline.voxel_leaf_m,sensor,method,trials,rotation_median_deg,rotation_p90_deg,rotation_max_deg,"
-            "translation_median_m,translation_p90_m,translation_max_m,point_to_plane_median_m,success_rate,"
-            "success_low,success_high,time_median_ms");
+            "translation_median_m,translation_p90_m,translation_max_m,point_to_plane_median_m,one_way_median_m,"
+            "one_way_truth_median_m,one_way_excess_median_m,point_to_plane_truth_median_m,"
+            "point_to_plane_excess_median_m,success_rate,success_low,success_high,time_median_ms");
   EXPECT_EQ(
       fine,
-      "0,0.1,front,gicp,5,0.300000,1.360000,2.000000,0.030000,0.076000,0.100000,0.003000,0.8000,0.3755,0.9638,30.000");
+      "0,0.1,front,gicp,5,0.300000,1.360000,2.000000,0.030000,0.076000,0.100000,0.003000,n/a,n/a,n/a,n/a,n/a,0.8000,"
+      "0.3755,0.9638,30.000");
   EXPECT_EQ(
       coarse,
-      "1,0.2,front,gicp,2,1.000000,1.000000,1.000000,0.255000,0.451000,0.500000,0.003000,0.0000,0.0000,0.6576,13.000");
+      "1,0.2,front,gicp,2,1.000000,1.000000,1.000000,0.255000,0.451000,0.500000,0.003000,n/a,n/a,n/a,n/a,n/a,0.0000,"
+      "0.0000,0.6576,13.000");
 }
 
 TEST(SweepSummaryTest, TableAndMarkdownShowTheNumbers) {
@@ -199,20 +202,69 @@ TEST(SweepSummaryTest, TableAndMarkdownShowTheNumbers) {
   std::vector<std::string> cells;
   for (std::string w; words >> w;) cells.push_back(w);
   EXPECT_EQ(cells, (std::vector<std::string>{"0", "pipeline.voxel_leaf_m=0.1", "front", "gicp", "5", "0.300", "1.360",
-                                             "2.000", "0.0300", "0.0760", "80%", "[38-96%]", "30.0"}))
+                                             "2.000", "0.0300", "0.0760", "n/a", "n/a", "n/a", "80%", "[38-96%]",
+                                             "30.0"}))
       << table;
 
   const std::string md = summary_markdown(s, {"plot_a.png"});
   EXPECT_NE(md.find("![plot_a.png](plot_a.png)"), std::string::npos) << md;
-  EXPECT_NE(md.find("| 0 | pipeline.voxel_leaf_m=0.1 | front | gicp | 5 | 0.300 | 1.360 | 0.0300 | 0.0760 | 80% "
-                    "[38-96%] | 30.0 |"),
+  EXPECT_NE(md.find("| 0 | pipeline.voxel_leaf_m=0.1 | front | gicp | 5 | 0.300 | 1.360 | 0.0300 | 0.0760 | n/a | "
+                    "n/a | n/a | 80% [38-96%] | 30.0 |"),
             std::string::npos)
       << md;
   EXPECT_NE(
       md.find(
-          "| 1 | pipeline.voxel_leaf_m=0.2 | front | gicp | 2 | 1.000 | 1.000 | 0.2550 | 0.4510 | 0% [0-66%] | 13.0 |"),
+          "| 1 | pipeline.voxel_leaf_m=0.2 | front | gicp | 2 | 1.000 | 1.000 | 0.2550 | 0.4510 | n/a | n/a | n/a | 0% "
+          "[0-66%] | 13.0 |"),
       std::string::npos)
       << md;
+}
+
+// Three trials with the point-to-plane error and its floor, a fourth without (evaluation: pose).
+// The excess is a median over the trials, not the difference of the two medians.
+TEST(SweepSummaryTest, ShowsTheOneWayErrorItsTruthFloorAndTheExcess) {
+  ScratchDir scratch;
+  {
+    ResultsStore store(scratch.store(), StoreAccess::kReadWrite);
+    store.set_meta("name", "floor");
+    store.set_meta("trials_total", "4");
+    const double one_way[] = {0.060, 0.050, 0.070};
+    const double one_way_truth[] = {0.054, 0.049, 0.053};  // excess 0.006, 0.001, 0.017
+    const double symmetric[] = {0.045, 0.041, 0.050};
+    const double truth[] = {0.040, 0.040, 0.041};  // excess 0.005, 0.001, 0.009
+    for (int i = 0; i < 3; ++i) {
+      store.add_trial(ok_trial(0, i + 1, "{}"), report_of({{"front", "gicp", true, 0.1, 0.01, symmetric[i], 10.0,
+                                                            one_way[i], one_way_truth[i], truth[i]}}));
+    }
+    store.add_trial(ok_trial(0, 4, "{}"), report_of({{"front", "gicp", true, 0.1, 0.01, kNaN, 10.0}}));
+  }
+  const SweepSummary s = summarize_sweep(scratch.dir());
+  ASSERT_EQ(s.rows.size(), 1u);
+  const CellSummary& c = s.rows[0];
+  EXPECT_EQ(c.trials, 4u);
+  EXPECT_NEAR(c.one_way_median_m, 0.060, 1e-12);
+  EXPECT_NEAR(c.one_way_truth_median_m, 0.053, 1e-12);
+  EXPECT_NEAR(c.one_way_excess_median_m, 0.006, 1e-12);  // the medians' difference would be 0.007
+  EXPECT_NEAR(c.point_to_plane_median_m, 0.045, 1e-12);
+  EXPECT_NEAR(c.point_to_plane_truth_median_m, 0.040, 1e-12);
+  EXPECT_NEAR(c.point_to_plane_excess_median_m, 0.005, 1e-12);
+
+  std::istringstream lines(summary_table(s));
+  std::string line, row;
+  while (std::getline(lines, line)) {
+    if (line.rfind("0 ", 0) == 0) row = line;
+  }
+  std::istringstream words(row);
+  std::vector<std::string> cells;
+  for (std::string w; words >> w;) cells.push_back(w);
+  ASSERT_EQ(cells.size(), 16u) << row;
+  EXPECT_EQ(std::vector<std::string>(cells.begin() + 10, cells.begin() + 13),
+            (std::vector<std::string>{"0.0600", "0.0530", "0.0060"}))
+      << row;
+  EXPECT_NE(summary_markdown(s, {}).find("| 0.0100 | 0.0100 | 0.0600 | 0.0530 | 0.0060 | 100% "), std::string::npos)
+      << summary_markdown(s, {});
+  EXPECT_NE(summary_csv(s).find(",0.045000,0.060000,0.053000,0.006000,0.040000,0.005000,1.0000,"), std::string::npos)
+      << summary_csv(s);
 }
 
 TEST(SweepSummaryTest, NothingNumericSweptIsNothingToPlot) {

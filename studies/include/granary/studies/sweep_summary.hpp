@@ -1,7 +1,9 @@
 // What a study found: per cell, sensor and method the median, p90 and max of the pose errors, the
-// success rate and the median time, as a table, CSV, Markdown and gnuplot PNGs.
+// success rate, the point-to-plane errors with their truth floor and the median time, as a
+// table, CSV, Markdown and gnuplot PNGs.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -41,7 +43,16 @@ struct CellSummary {
   std::size_t trials = 0;
   double rotation_median_deg = 0.0, rotation_p90_deg = 0.0, rotation_max_deg = 0.0;
   double translation_median_m = 0.0, translation_p90_m = 0.0, translation_max_m = 0.0;
-  double point_to_plane_median_m = 0.0;
+  double point_to_plane_median_m = 0.0;  // the symmetric error (NaN: not computed)
+  // From the trials' reports (NaN where they did not compute the point-to-plane error): the
+  // paper's one-way error (source points on target planes), its truth floor (the truth's score
+  // on the same points) and the excess over it (per trial, then the median), and the same floor
+  // and excess of the symmetric error.
+  double one_way_median_m = std::numeric_limits<double>::quiet_NaN();
+  double one_way_truth_median_m = std::numeric_limits<double>::quiet_NaN();
+  double one_way_excess_median_m = std::numeric_limits<double>::quiet_NaN();
+  double point_to_plane_truth_median_m = std::numeric_limits<double>::quiet_NaN();
+  double point_to_plane_excess_median_m = std::numeric_limits<double>::quiet_NaN();
   double success_rate = 0.0;
   Rate success;  // the same share with its interval
   double time_median_ms = 0.0;
