@@ -67,7 +67,7 @@ pipeline:                      # defaults: the paper's parameter table
     reciprocal_correspondences: true   # ICP and point-to-plane ICP
     normal_k: 30                       # normals for point-to-plane ICP
     gicp_covariance_k: 30              # GICP covariance neighbourhood (the paper's k)
-    ndt_resolution_m: 2.0            # NDT cell; 1 m cells of a sparse cloud hold single rings
+    ndt_resolution_m: 1.5              # NDT cell, chosen on tuning seeds 1000-1019 (docs/registration.md)
     ndt_step_size_m: 0.1
     min_inlier_ratio: 0.3              # a result with fewer inliers is reported not converged
     native:                            # gicp_native and p2plane_native only (docs/registration.md)

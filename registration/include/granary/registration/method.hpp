@@ -34,10 +34,10 @@ struct RegistrationSettings {
   int normal_k = 30;                           // paper's k; normals of point-to-plane ICP
   int gicp_covariance_k = 30;                  // the paper's k; PCL's default of 20 takes the neighbours of a
                                                // sparse LiDAR's points from one scan ring, a line, and biases GICP
-  // Cells of 2 m hold several rings of a 16-beam LiDAR; at 1 m (PCL's example) most cells of a
-  // sparse cloud hold one ring, a line, and NDT fails from the default initial error
-  // (docs/registration.md, experiments/sweeps/ndt_resolution.yaml).
-  double ndt_resolution_m = 2.0;
+  // The paper gives none. Chosen by experiments/sweeps/ndt_resolution.yaml on tuning seeds
+  // 1000-1019 (docs/registration.md#ndt-cell-size); at 1 m (PCL's example) most cells of a
+  // sparse cloud hold one ring, a line, and NDT fails from the default initial error.
+  double ndt_resolution_m = 1.5;
   double ndt_step_size_m = 0.1;
   double min_inlier_ratio = 0.3;    // below this share of source points within max correspondence
                                     // distance of the target, the result is not converged
