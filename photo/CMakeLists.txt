@@ -7,6 +7,7 @@ add_library(granary_photo
   src/coarse_start.cpp
   src/cloud_planes.cpp
   src/fine_registration.cpp
+  src/network_covariance.cpp
   src/photo_experiment.cpp
   src/photo_report.cpp
   src/photo_yaml.cpp

@@ -48,7 +48,8 @@ granary_test_binary(photo_tests granary_photo
   photo/network_test.cpp
   photo/fine_registration_test.cpp
   photo/photo_yaml_test.cpp
-  photo/photo_pipeline_test.cpp)
+  photo/photo_pipeline_test.cpp
+  photo/network_covariance_test.cpp)
 granary_test_binary(registration_tests granary_registration
   registration/method_test.cpp
   registration/convergence_test.cpp

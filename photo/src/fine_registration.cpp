@@ -11,30 +11,10 @@
 namespace granary::photo {
 namespace {
 
-struct Adjustment {
-  int observations = 0;  // image points (two equations each)
-  int planes = 0;
-  int unknowns = 0;
-};
-
-Adjustment adjust(const Network& net, const std::vector<LocalPlane>& planes, const std::vector<Removal>& removed,
-                  const FineSettings& s, NetworkEstimate* e) {
-  Adjustment a;
+AdjustmentSize adjust(const Network& net, const std::vector<LocalPlane>& planes, const std::vector<Removal>& removed,
+                      const FineSettings& s, NetworkEstimate* e) {
   ceres::Problem problem;
-  CameraSet& cams = e->cameras;
-  for (std::size_t t = 0; t < net.tie_points.size(); ++t) {
-    if (removed[t] != Removal::kKept) continue;
-    for (const Observation& o : net.tie_points[t].observations) {
-      problem.AddResidualBlock(
-          CollinearityCost::create(o.pixel, cams.camera.width_px, cams.camera.height_px, s.pixel_sigma_px),
-          new ceres::HuberLoss(s.huber_sigmas), cams.eops[o.image].data(), cams.iop.data(), e->points_m[t].data());
-      ++a.observations;
-    }
-    if (!planes[t].valid) continue;
-    problem.AddResidualBlock(PointOnPlaneCost::create(planes[t].normal, planes[t].centroid, s.plane_sigma_m),
-                             new ceres::HuberLoss(s.huber_sigmas), e->points_m[t].data());
-    ++a.planes;
-  }
+  AdjustmentSize a = add_fine_residuals(net, planes, removed, s, e, &problem);
   a.unknowns = problem.NumParameters();
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::SPARSE_SCHUR;
@@ -99,6 +79,27 @@ std::vector<LocalPlane> cloud_planes_of(const Network& net, const CloudPlanes& c
 
 }  // namespace
 
+AdjustmentSize add_fine_residuals(const Network& net, const std::vector<LocalPlane>& planes,
+                                  const std::vector<Removal>& removed, const FineSettings& s, NetworkEstimate* e,
+                                  ceres::Problem* problem) {
+  AdjustmentSize a;
+  CameraSet& cams = e->cameras;
+  for (std::size_t t = 0; t < net.tie_points.size(); ++t) {
+    if (removed[t] != Removal::kKept) continue;
+    for (const Observation& o : net.tie_points[t].observations) {
+      problem->AddResidualBlock(
+          CollinearityCost::create(o.pixel, cams.camera.width_px, cams.camera.height_px, s.pixel_sigma_px),
+          new ceres::HuberLoss(s.huber_sigmas), cams.eops[o.image].data(), cams.iop.data(), e->points_m[t].data());
+      ++a.observations;
+    }
+    if (!planes[t].valid) continue;
+    problem->AddResidualBlock(PointOnPlaneCost::create(planes[t].normal, planes[t].centroid, s.plane_sigma_m),
+                              new ceres::HuberLoss(s.huber_sigmas), e->points_m[t].data());
+    ++a.planes;
+  }
+  return a;
+}
+
 bool passes_normal_test(const Eigen::Vector3d& tie_plane_normal, const LocalPlane& cloud_plane, double limit_deg) {
   return normal_angle_rad(tie_plane_normal, cloud_plane.normal) <= limit_deg * core::kPi / 180.0;
 }
@@ -122,7 +123,8 @@ FineResult fine_registration(const Network& net, const CloudPlanes& cloud, const
   NetworkEstimate& e = result.estimate;
   std::vector<bool> failed(net.tie_points.size(), false);
   for (result.rounds = 0; result.rounds < s.max_rounds; ++result.rounds) {
-    const std::vector<LocalPlane> planes = cloud_planes_of(net, cloud, e, s, result.removed, &failed);
+    result.planes = cloud_planes_of(net, cloud, e, s, result.removed, &failed);
+    const std::vector<LocalPlane>& planes = result.planes;
     double distance_sum = 0.0;
     int valid = 0;
     for (std::size_t t = 0; t < planes.size(); ++t) {
@@ -142,7 +144,7 @@ FineResult fine_registration(const Network& net, const CloudPlanes& cloud, const
       break;
     }
     const std::vector<Eigen::Vector3d> before = e.points_m;
-    const Adjustment a = adjust(net, planes, result.removed, s, &e);
+    const AdjustmentSize a = adjust(net, planes, result.removed, s, &e);
     int coordinates = 0;
     const auto kept_before = std::count(result.removed.begin(), result.removed.end(), Removal::kKept);
     const double sum2 = image_residuals(net, s, e, &result.removed, &coordinates);

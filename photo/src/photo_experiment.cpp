@@ -39,6 +39,7 @@ PhotoOutcome run_photo(const PhotoExperiment& e, const scenes::Scene& scene) {
   out.cloud_points = cloud.size();
   out.coarse = coarse_start(out.network, e.coarse);
   out.fine = fine_registration(out.network, cloud, out.coarse, e.fine);
+  out.camera_covariance = camera_covariance(out.network, out.fine, e.fine);
   return out;
 }
 

@@ -23,13 +23,17 @@ struct Accumulator {
   ErrorStats stats() const { return n ? ErrorStats{max, sum / n, std::sqrt(sum2 / n)} : ErrorStats{}; }
 };
 
+struct CheckSums {
+  double error2 = 0.0, predicted2 = 0.0, exact_cameras2 = 0.0;  // 3D, m^2
+  int count = 0;
+};
+
 // The check points' errors through CAMERAS: total and range in ground samples; the 3D sums of
-// squares of the error and of its predicted sigma.
-void check_errors(const Network& net, const CameraSet& cameras, ErrorStats* total, ErrorStats* range,
-                  double* error2_sum, double* predicted2_sum, int* count) {
+// squares of the error and of its predicted sigma (COVARIANCE: of the cameras, may be empty).
+CheckSums check_errors(const Network& net, const CameraSet& cameras, const CameraCovariance& covariance,
+                       ErrorStats* total, ErrorStats* range) {
   Accumulator t, r;
-  *error2_sum = *predicted2_sum = 0.0;
-  *count = 0;
+  CheckSums sums;
   for (const TiePoint& p : net.check_points) {
     const Triangulated x = triangulate(cameras, image_points(p));
     if (!x.valid) continue;
@@ -45,12 +49,29 @@ void check_errors(const Network& net, const CameraSet& cameras, ErrorStats* tota
     const Eigen::Vector3d e = x.point_m - p.truth_m;
     t.add(e.norm() / gsd_m);
     r.add(std::abs(e.dot(view.normalized())) / gsd_m);
-    *error2_sum += e.squaredNorm();
-    *predicted2_sum += net.settings.pixel_noise_px * net.settings.pixel_noise_px * x.covariance_m2.trace();
-    ++*count;
+    const PointCovariance c =
+        point_covariance(cameras, covariance, image_points(p), x.point_m, net.settings.pixel_noise_px);
+    sums.error2 += e.squaredNorm();
+    sums.predicted2 += c.total().trace();
+    sums.exact_cameras2 += c.from_image_noise.trace();
+    ++sums.count;
   }
   *total = t.stats();
   *range = r.stats();
+  return sums;
+}
+
+// The RMS over the images of the EOPs' standard errors (position, attitude).
+void eop_standard_errors(const CameraCovariance& c, std::size_t images, PhotoReport* r) {
+  if (!c.valid() || images == 0) return;
+  double a2 = 0.0, p2 = 0.0;
+  for (std::size_t i = 0; i < images; ++i) {
+    const auto at = static_cast<Eigen::Index>(kEopSize * i);
+    a2 += c.covariance.block<3, 3>(at, at).trace();
+    p2 += c.covariance.block<3, 3>(at + 3, at + 3).trace();
+  }
+  r->eop_predicted_attitude_rmse_rad = std::sqrt(a2 / images);
+  r->eop_predicted_position_rmse_m = std::sqrt(p2 / images);
 }
 
 nlohmann::json stats_json(const ErrorStats& s) { return {{"max", s.max}, {"average", s.mean}, {"rmse", s.rmse}}; }
@@ -90,12 +111,15 @@ PhotoReport make_report(const PhotoOutcome& o) {
   r.check_points = static_cast<int>(net.check_points.size());
   r.cloud_points = o.cloud_points;
   r.gsd_m = net.gsd_m;
-  double e2 = 0.0, p2 = 0.0;
-  int n = 0;
-  check_errors(net, o.coarse.cameras, &r.coarse_total_px, &r.coarse_range_px, &e2, &p2, &n);
-  check_errors(net, o.fine.estimate.cameras, &r.fine_total_px, &r.fine_range_px, &e2, &p2, &n);
-  r.check_rmse_m = n ? std::sqrt(e2 / n) : 0.0;
-  r.check_predicted_rmse_m = n ? std::sqrt(p2 / n) : 0.0;
+  check_errors(net, o.coarse.cameras, CameraCovariance{}, &r.coarse_total_px, &r.coarse_range_px);
+  const CheckSums fine =
+      check_errors(net, o.fine.estimate.cameras, o.camera_covariance, &r.fine_total_px, &r.fine_range_px);
+  const int n = std::max(1, fine.count);
+  r.check_rmse_m = std::sqrt(fine.error2 / n);
+  r.check_predicted_rmse_m = std::sqrt(fine.predicted2 / n);
+  r.check_predicted_exact_cameras_rmse_m = std::sqrt(fine.exact_cameras2 / n);
+  r.camera_covariance_valid = o.camera_covariance.valid();
+  eop_standard_errors(o.camera_covariance, net.T_world_camera.size(), &r);
   r.coarse_eop = pose_errors(net, o.coarse.cameras);
   r.fine_eop = pose_errors(net, o.fine.estimate.cameras);
   r.image_rmse_px = o.fine.image_rmse_px;
@@ -134,6 +158,10 @@ std::string report_json(const PhotoReport& r) {
                {"predicted_image_rmse_px", r.predicted_image_rmse_px},
                {"check_rmse_m", r.check_rmse_m},
                {"check_predicted_rmse_m", r.check_predicted_rmse_m},
+               {"check_predicted_exact_cameras_rmse_m", r.check_predicted_exact_cameras_rmse_m},
+               {"camera_covariance_valid", r.camera_covariance_valid},
+               {"eop_predicted_position_rmse_m", r.eop_predicted_position_rmse_m},
+               {"eop_predicted_attitude_rmse_deg", r.eop_predicted_attitude_rmse_rad * 180.0 / core::kPi},
                {"rounds", r.rounds},
                {"converged", r.converged},
                {"reason", r.reason}};
@@ -177,7 +205,10 @@ std::string report_markdown(const PhotoReport& r) {
       << r.fine_eop.attitude_rmse_rad * 180.0 / core::kPi << " |\n\n"
       << "- image residual RMSE " << r.image_rmse_px << " px (the noise predicts " << r.predicted_image_rmse_px
       << ")\n- check-point RMSE " << r.check_rmse_m * 1000.0 << " mm (the network's covariance predicts "
-      << r.check_predicted_rmse_m * 1000.0 << ")\n- gross tie points: " << r.gross_injected << " injected, "
+      << r.check_predicted_rmse_m * 1000.0 << (r.camera_covariance_valid ? "" : ", cameras' part unavailable")
+      << "; with exact cameras " << r.check_predicted_exact_cameras_rmse_m * 1000.0
+      << ")\n- fine EOP standard errors (RMS): " << r.eop_predicted_position_rmse_m * 1000.0 << " mm, "
+      << r.eop_predicted_attitude_rmse_rad * 180.0 / core::kPi << " deg\n- gross tie points: " << r.gross_injected << " injected, "
       << r.gross_removed << " removed (" << r.removed_by_normal << " by the normal test, " << r.removed_by_residual
       << " by the residual test); precision " << r.gross_precision << ", recall " << r.gross_recall << "\n- "
       << r.rounds << " rounds, " << (r.converged ? "converged" : "not converged") << ": " << r.reason << "\n";

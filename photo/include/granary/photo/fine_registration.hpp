@@ -9,6 +9,10 @@
 #include "granary/photo/cloud_planes.hpp"
 #include "granary/photo/coarse_start.hpp"
 
+namespace ceres {
+class Problem;
+}
+
 namespace granary::photo {
 
 struct FineSettings {
@@ -30,6 +34,7 @@ enum class Removal { kKept = 0, kNormal = 1, kResidual = 2 };
 struct FineResult {
   NetworkEstimate estimate;
   std::vector<Removal> removed;  // per tie point
+  std::vector<LocalPlane> planes;  // per tie point, of the last round (invalid: no plane equation)
   int rounds = 0;
   bool converged = false;
   std::string reason;
@@ -46,6 +51,18 @@ bool passes_normal_test(const Eigen::Vector3d& tie_plane_normal, const LocalPlan
 // The tie plane's normal from the neighbours' triangulation through CAMERAS at POINT.
 bool tie_plane_normal(const CameraSet& cameras, const TiePoint& tie, const Eigen::Vector3d& point,
                       Eigen::Vector3d* normal);
+
+struct AdjustmentSize {
+  int observations = 0;  // image points (two equations each)
+  int planes = 0;
+  int unknowns = 0;
+};
+
+// Step 4's observation equations into PROBLEM: collinearity of every kept tie point's image
+// points and point-on-plane for those with a valid plane; parameters are E's blocks.
+AdjustmentSize add_fine_residuals(const Network& network, const std::vector<LocalPlane>& planes,
+                                  const std::vector<Removal>& removed, const FineSettings& settings,
+                                  NetworkEstimate* e, ceres::Problem* problem);
 
 FineResult fine_registration(const Network& network, const CloudPlanes& cloud, const NetworkEstimate& start,
                              const FineSettings& settings);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "granary/photo/fine_registration.hpp"
+#include "granary/photo/network_covariance.hpp"
 #include "granary/photo/reference_cloud.hpp"
 #include "granary/scenes/scene.hpp"
 
@@ -27,6 +28,7 @@ struct PhotoOutcome {
   Network network;
   NetworkEstimate coarse;
   FineResult fine;
+  CameraCovariance camera_covariance;  // of the fine cameras
   std::size_t cloud_points = 0;
 };
 

@@ -27,8 +27,14 @@ struct PhotoReport {
   // component along the mean viewing direction.
   ErrorStats coarse_total_px, coarse_range_px, fine_total_px, fine_range_px;
   PoseErrors coarse_eop, fine_eop;      // against the true T_world_camera
-  double check_rmse_m = 0.0;            // fine, 3D
-  double check_predicted_rmse_m = 0.0;  // from the triangulation covariance and the pixel noise
+  double check_rmse_m = 0.0;  // fine, 3D
+  // Predicted by the check points' covariance: image noise through the adjusted cameras plus the
+  // cameras' own covariance from the fine adjustment (network_covariance.hpp); and the first part
+  // alone, as if the cameras were exact.
+  double check_predicted_rmse_m = 0.0, check_predicted_exact_cameras_rmse_m = 0.0;
+  bool camera_covariance_valid = false;
+  // The fine EOPs' standard errors from the same covariance, RMS over the images.
+  double eop_predicted_position_rmse_m = 0.0, eop_predicted_attitude_rmse_rad = 0.0;
   double image_rmse_px = 0.0, predicted_image_rmse_px = 0.0;
   int gross_injected = 0, gross_removed = 0, gross_true_positives = 0;
   int removed_by_normal = 0, removed_by_residual = 0;
