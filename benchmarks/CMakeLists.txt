@@ -14,6 +14,13 @@ granary_benchmark(registration_bench registration_bench.cpp)
 granary_benchmark(sweep_bench sweep_bench.cpp)
 granary_benchmark(scene_bench scene_bench.cpp)
 
+# The issue's network (10,000 tie points) takes minutes: the smoke run takes the 1,000-point one.
+add_executable(photo_bench photo_bench.cpp)
+target_link_libraries(photo_bench PRIVATE granary_photo benchmark::benchmark)
+granary_target_options(photo_bench)
+set_target_properties(photo_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
+add_test(NAME photo_bench_smoke COMMAND photo_bench --benchmark_filter=tie_points:1000/)
+
 # scripts/bench-compare (interleaved rounds, minimum times, Simulate / Bare ratios) on one
 # round of one sensor: it keeps reading what sim_bench prints. Timing is still not asserted.
 add_test(NAME bench_compare_smoke
