@@ -1,6 +1,6 @@
 // granary photo: simulate an imagery network in a warehouse scene, register it to a reference
 // cloud (the paper's fine registration) and score it against truth: report.json, report.md and
-// a residual picture (docs/photo.md).
+// two pictures: the residuals on one image and the network over the scene (docs/photo.md).
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -9,6 +9,7 @@
 
 #include "command.hpp"
 #include "granary/core/atomic_file.hpp"
+#include "granary/photo/network_image.hpp"
 #include "granary/photo/photo_report.hpp"
 #include "granary/photo/photo_yaml.hpp"
 #include "granary/photo/residual_image.hpp"
@@ -41,7 +42,8 @@ int photo_run(const PhotoOptions& options) {
             << e.network.seed << "\n";
   const scenes::Scene scene = scenes::build_scene(scenes::scene_spec_from_argument(e.scene));
   const photo::PhotoOutcome outcome = photo::run_photo(e, scene);
-  const photo::PhotoReport report = photo::make_report(outcome);
+  photo::PhotoReport report = photo::make_report(outcome);
+  report.pictures = {"residuals.png", "network.png"};
 
   std::filesystem::create_directories(options.out);
   core::OutputFiles files(options.out);
@@ -51,8 +53,11 @@ int photo_run(const PhotoOptions& options) {
   const core::RgbImage residuals = photo::residual_image(outcome);
   core::write_file_atomically(files.path("residuals.png"),
                               [&](const std::string& temp) { core::write_png(temp, residuals); });
+  const core::RgbImage network = photo::network_image(outcome, scene);
+  core::write_file_atomically(files.path("network.png"),
+                              [&](const std::string& temp) { core::write_png(temp, network); });
   files.commit();
-  std::cout << markdown << "wrote " << options.out << "/report.json, report.md, residuals.png\n";
+  std::cout << markdown << "wrote " << options.out << "/report.json, report.md, residuals.png, network.png\n";
   return kExitOk;
 }
 

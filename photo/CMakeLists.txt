@@ -11,7 +11,8 @@ add_library(granary_photo
   src/photo_experiment.cpp
   src/photo_report.cpp
   src/photo_yaml.cpp
-  src/residual_image.cpp)
+  src/residual_image.cpp
+  src/network_image.cpp)
 target_include_directories(granary_photo PUBLIC include)
 target_link_libraries(granary_photo PUBLIC granary_core granary_scenes granary_sim Eigen3::Eigen Ceres::ceres
                       PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json yaml-cpp)

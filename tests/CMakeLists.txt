@@ -49,6 +49,7 @@ granary_test_binary(photo_tests granary_photo
   photo/fine_registration_test.cpp
   photo/photo_yaml_test.cpp
   photo/photo_pipeline_test.cpp
+  photo/network_image_test.cpp
   photo/network_covariance_test.cpp)
 granary_test_binary(registration_tests granary_registration
   registration/method_test.cpp
@@ -95,7 +96,8 @@ granary_test_binary(apps_tests granary_studies
   apps/sweep_slurm_cli_test.cpp
   apps/store_safety_cli_test.cpp
   apps/disk_full_cli_test.cpp
-  apps/malformed_input_cli_test.cpp)
+  apps/malformed_input_cli_test.cpp
+  apps/photo_cli_test.cpp)
 add_dependencies(apps_tests granary)
 
 # The layering (docs/conventions.md#layers): no #include or link reaches a layer above, and the

@@ -172,6 +172,7 @@ std::string report_json(const PhotoReport& r) {
                        {"by_residual_test", r.removed_by_residual},
                        {"precision", r.gross_precision},
                        {"recall", r.gross_recall}};
+  j["pictures"] = r.pictures;
   return j.dump(2) + "\n";
 }
 
@@ -212,6 +213,11 @@ std::string report_markdown(const PhotoReport& r) {
       << r.gross_removed << " removed (" << r.removed_by_normal << " by the normal test, " << r.removed_by_residual
       << " by the residual test); precision " << r.gross_precision << ", recall " << r.gross_recall << "\n- "
       << r.rounds << " rounds, " << (r.converged ? "converged" : "not converged") << ": " << r.reason << "\n";
+  if (!r.pictures.empty()) {
+    out << "\nPictures:";
+    for (const std::string& p : r.pictures) out << " [" << p << "](" << p << ")";
+    out << "\n";
+  }
   return out.str();
 }
 

@@ -54,6 +54,36 @@ std::string to_string(View view) {
   return "?";
 }
 
+Eigen::Vector2d RenderProjection::pixel_of(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d d = p - centre;
+  return {0.5 * width_px + d.dot(right) / metres_per_px, 0.5 * height_px - d.dot(up) / metres_per_px};
+}
+
+RenderProjection render_projection(const scenes::Scene& scene, const RenderSettings& settings) {
+  const Camera cam = camera_for(settings.view);
+  const Eigen::AlignedBox3d box = settings.frame.isEmpty() ? scene.bounds() : settings.frame;
+  double u_lo = 1e300, u_hi = -1e300, v_lo = 1e300, v_hi = -1e300, depth_lo = 1e300;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d corner = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i));
+    u_lo = std::min(u_lo, corner.dot(cam.right));
+    u_hi = std::max(u_hi, corner.dot(cam.right));
+    v_lo = std::min(v_lo, corner.dot(cam.up));
+    v_hi = std::max(v_hi, corner.dot(cam.up));
+    depth_lo = std::min(depth_lo, corner.dot(cam.direction));
+  }
+  RenderProjection view;
+  view.width_px = settings.width_px;
+  view.height_px = settings.height_px;
+  const double margin = 1.06;
+  view.metres_per_px =
+      margin * std::max((u_hi - u_lo) / settings.width_px, (v_hi - v_lo) / settings.height_px) + 1e-12;
+  view.right = cam.right;
+  view.up = cam.up;
+  view.direction = cam.direction;
+  view.centre = 0.5 * (u_lo + u_hi) * cam.right + 0.5 * (v_lo + v_hi) * cam.up + (depth_lo - 1.0) * cam.direction;
+  return view;
+}
+
 core::RgbImage render_scene(const scenes::Scene& scene, const RenderSettings& settings) {
   if (settings.width_px < 16 || settings.height_px < 16 || settings.width_px > 8192 || settings.height_px > 8192) {
     throw std::invalid_argument("render: expected an image size in [16, 8192] pixels");
@@ -72,22 +102,11 @@ core::RgbImage render_scene(const scenes::Scene& scene, const RenderSettings& se
     face_normal[f.idx()] = (v[1] - v[0]).cross(v[2] - v[0]).normalized();
   }
 
-  const Camera cam = camera_for(settings.view);
-  const Eigen::AlignedBox3d box = scene.bounds();
-  double u_lo = 1e300, u_hi = -1e300, v_lo = 1e300, v_hi = -1e300, depth_lo = 1e300;
-  for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector3d corner = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i));
-    u_lo = std::min(u_lo, corner.dot(cam.right));
-    u_hi = std::max(u_hi, corner.dot(cam.right));
-    v_lo = std::min(v_lo, corner.dot(cam.up));
-    v_hi = std::max(v_hi, corner.dot(cam.up));
-    depth_lo = std::min(depth_lo, corner.dot(cam.direction));
-  }
+  const RenderProjection view = render_projection(scene, settings);
   const int W = settings.width_px, H = settings.height_px;
-  const double margin = 1.06;
-  const double metres_per_px = margin * std::max((u_hi - u_lo) / W, (v_hi - v_lo) / H) + 1e-12;
-  const Eigen::Vector3d centre =
-      0.5 * (u_lo + u_hi) * cam.right + 0.5 * (v_lo + v_hi) * cam.up + (depth_lo - 1.0) * cam.direction;
+  const double metres_per_px = view.metres_per_px;
+  const Camera cam{view.direction, view.right, view.up};
+  const Eigen::Vector3d& centre = view.centre;
   const Eigen::Vector3d light = Eigen::Vector3d(-0.35, -0.55, -1.0).normalized();
   const bool cut_roof = settings.view != View::kSide;
 

@@ -63,6 +63,22 @@ TEST(RenderTest, SameSceneSameImage) {
   EXPECT_EQ(a.rgb, b.rgb);
 }
 
+TEST(RenderTest, AFramedTopViewMapsWorldPointsByItsScale) {
+  RenderSettings s{View::kTop, 200, 100};
+  s.frame = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 5, 1));
+  const RenderProjection view = render_projection(empty_hall(), s);
+  EXPECT_NEAR(view.metres_per_px, 1.06 * 0.05, 1e-9);  // 10 m over 200 px, with the margin
+  const Eigen::Vector2d c = view.pixel_of(Eigen::Vector3d(5, 2.5, 0));
+  EXPECT_NEAR(c.x(), 100.0, 1e-9);
+  EXPECT_NEAR(c.y(), 50.0, 1e-9);
+  const Eigen::Vector2d east = view.pixel_of(Eigen::Vector3d(6, 2.5, 0.3)) - c;  // height does not move it
+  const Eigen::Vector2d north = view.pixel_of(Eigen::Vector3d(5, 3.5, 0)) - c;
+  EXPECT_NEAR(east.x(), 1.0 / view.metres_per_px, 1e-9);
+  EXPECT_NEAR(east.y(), 0.0, 1e-9);
+  EXPECT_NEAR(north.y(), -1.0 / view.metres_per_px, 1e-9);  // image rows run south
+  EXPECT_NE(render_scene(empty_hall(), s).rgb, render_scene(empty_hall(), {View::kTop, 200, 100}).rgb);
+}
+
 TEST(RenderTest, RejectsAnAbsurdSize) {
   EXPECT_THROW(render_scene(scenes::make_silo({}), {View::kTop, 4, 4}), std::invalid_argument);
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "granary/photo/photo_experiment.hpp"
 
@@ -42,6 +43,7 @@ struct PhotoReport {
   int rounds = 0;
   bool converged = false;
   std::string reason;
+  std::vector<std::string> pictures;  // the PNG files written beside the report, by their names
 };
 
 PhotoReport make_report(const PhotoOutcome& outcome);
