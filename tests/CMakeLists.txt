@@ -48,7 +48,10 @@ granary_test_binary(photo_tests granary_photo
   photo/network_test.cpp
   photo/fine_registration_test.cpp
   photo/photo_yaml_test.cpp
-  photo/photo_pipeline_test.cpp)
+  photo/photo_pipeline_test.cpp
+  photo/network_image_test.cpp
+  photo/network_covariance_test.cpp
+  photo/truth_model_test.cpp)
 granary_test_binary(registration_tests granary_registration
   registration/method_test.cpp
   registration/convergence_test.cpp
@@ -98,7 +101,8 @@ granary_test_binary(apps_tests granary_studies
   apps/store_safety_cli_test.cpp
   apps/disk_full_cli_test.cpp
   apps/malformed_input_cli_test.cpp
-  apps/summary_floor_cli_test.cpp)
+  apps/summary_floor_cli_test.cpp
+  apps/photo_cli_test.cpp)
 add_dependencies(apps_tests granary)
 
 # The layering (docs/conventions.md#layers): no #include or link reaches a layer above, and the
