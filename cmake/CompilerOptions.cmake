@@ -8,6 +8,9 @@ function(granary_target_options target)
     # targets), so their own warnings are silent. GCC 12 still reports these two from code of
     # Eigen, PCL and libstdc++ inlined into ours (false positives in those headers): they stay
     # warnings.
-    target_compile_options(${target} PRIVATE -Werror -Wno-error=array-bounds -Wno-error=maybe-uninitialized)
+    target_compile_options(${target} PRIVATE -Werror)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-error=array-bounds -Wno-error=maybe-uninitialized)
+    endif()
   endif()
 endfunction()

@@ -31,8 +31,13 @@ set(GRANARY_AVX512_FLAGS -mavx512f -mavx512dq -mavx512bw -mavx512vl)
 check_cxx_compiler_flag("-mavx512f -mavx512dq -mavx512bw -mavx512vl" GRANARY_COMPILER_HAS_AVX512)
 if(GRANARY_COMPILER_HAS_AVX512 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_sources(granary_sim PRIVATE src/packet_physics_avx512.cpp)
-  # GCC 12.2's avx512fintrin.h self-initialises its _mm512_undefined_* values, which -Wuninitialized flags.
+  # GCC 12.2's avx512fintrin.h self-initialises its _mm512_undefined_* values, which -Wuninitialized flags
+  # (-Wmaybe-uninitialized is GCC's alone: clang, in build-asan, would warn about the option).
+  set(avx512_warnings -Wno-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND avx512_warnings -Wno-maybe-uninitialized)
+  endif()
   set_source_files_properties(src/packet_physics_avx512.cpp PROPERTIES COMPILE_OPTIONS
-                              "${GRANARY_AVX512_FLAGS};-Wno-uninitialized;-Wno-maybe-uninitialized")
+                              "${GRANARY_AVX512_FLAGS};${avx512_warnings}")
   target_compile_definitions(granary_sim PRIVATE GRANARY_AVX512_PATH)
 endif()

@@ -88,7 +88,7 @@ std::vector<AxisBiasRow> axis_bias(const ResultsStore& store) {
     }
     if (!report.contains("results")) continue;
     for (const auto& r : report["results"]) {
-      const auto key = [&](const char* of) {
+      const auto key = [&, cell = cell](const char* of) {  // a copy: C++17 cannot capture a binding
         return Key{cell, r.value("sensor", ""), r.value("target", ""), r.value("method", ""), of};
       };
       std::array<double, 6> v{};

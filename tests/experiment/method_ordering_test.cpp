@@ -47,7 +47,10 @@ TEST(MethodOrderingTest, TruthRanksThePaperMethodsOnHeldBackSeeds) {
     }
   }
   ASSERT_EQ(tally.size(), 2u);
-  for (auto& [kind, by_method] : tally) {
+  for (auto& entry : tally) {
+    // Named, not a structured binding: C++17 lambdas cannot capture those (clang refuses).
+    const std::string& kind = entry.first;
+    auto& by_method = entry.second;
     const auto rot = [&](Method m) { return median(by_method.at(m).rotation_deg); };
     const auto trans = [&](Method m) { return median(by_method.at(m).translation_m); };
     const auto wins = [&](Method m) { return by_method.at(m).successes; };

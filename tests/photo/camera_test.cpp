@@ -88,7 +88,6 @@ TEST(Camera, AutomaticDerivativesMatchNumericOnes) {
   double point[3] = {0.7, -0.4, 5.0};
   const CollinearityCost cost{Eigen::Vector2d(3000, 1500), 5184.0, 3456.0, 0.5};
   std::unique_ptr<ceres::CostFunction> automatic(CollinearityCost::create(cost.observed, 5184.0, 3456.0, 0.5));
-  ceres::NumericDiffOptions numeric_options;
   auto* copy = new CollinearityCost(cost);
   ceres::NumericDiffCostFunction<CollinearityCost, ceres::CENTRAL, 2, kEopSize, kIopSize, 3> numeric(copy);
   const double* blocks[3] = {eop.data(), iop.data(), point};
