@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <new>
 #include <vector>
@@ -49,6 +50,11 @@ int main(int argc, char** argv) {
     return kExitInvalidInput;
   } catch (const granary::registration::PipelineError& e) {
     std::cerr << "granary: " << e.what() << "\n";
+    return kExitInvalidInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the system refuses (too long, no permission): its name and the system's reason, not
+    // the library's words around them.
+    std::cerr << "granary: " << e.path1().string() << ": " << e.code().message() << "\n";
     return kExitInvalidInput;
   } catch (const std::bad_alloc&) {
     std::cerr << "granary: error: out of memory (a size in the input may be larger than intended)\n";

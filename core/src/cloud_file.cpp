@@ -61,7 +61,13 @@ pcl::PCLPointCloud2 read_cloud_file(const std::string& path) {
     throw ConfigError(path, 0, "", "expected a .pcd or .ply cloud, got '" + ext + "'");
   const std::uint64_t declared = ext == ".pcd" ? check_pcd_header(path) : check_ply_header(path);
   pcl::PCLPointCloud2 raw;
-  const int status = ext == ".pcd" ? pcl::PCDReader().read(path, raw) : pcl::PLYReader().read(path, raw);
+  int status = -1;
+  try {
+    status = ext == ".pcd" ? pcl::PCDReader().read(path, raw) : pcl::PLYReader().read(path, raw);
+  } catch (const std::exception&) {
+    // The checks above should leave PCL nothing to throw on (its readers throw what their
+    // containers throw, in words of the standard library); if one slips through, it is still this line.
+  }
   if (status < 0) throw ConfigError(path, 0, "", "cannot read the cloud (malformed " + ext.substr(1) + " file?)");
   const std::uint64_t read = static_cast<std::uint64_t>(raw.width) * raw.height;
   if (read != declared || raw.data.size() < read * raw.point_step) {

@@ -25,6 +25,7 @@ struct PcdHeader {
   std::vector<PcdField> fields;
   std::uint64_t width = 0, height = 1, points = 0;
   bool has_points = false;
+  bool has_size = false, has_type = false, has_width = false;
   std::string data;           // ascii, binary or binary_compressed
   std::uint64_t data_offset;  // bytes from the file's start to its first data byte
   std::uint64_t point_bytes() const {
@@ -106,14 +107,23 @@ PcdHeader read_pcd_header(std::ifstream& in, const std::string& path) {
       for (const auto& w : words) h.fields.push_back({w});
     } else if (key == "SIZE" || key == "TYPE" || key == "COUNT") {
       read_field_words(h, key, words, path, n);
+      h.has_size |= key == "SIZE";
+      h.has_type |= key == "TYPE";
     } else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
       if (words.size() != 1) throw ConfigError(path, n, key, "expected one whole number");
       const std::uint64_t v = whole_number(words[0], path, n, key, key == "HEIGHT" ? 1 : 0, kMaxCloudPoints);
       (key == "WIDTH" ? h.width : key == "HEIGHT" ? h.height : h.points) = v;
       h.has_points |= key == "POINTS";
+      h.has_width |= key == "WIDTH";
     } else if (key == "DATA") {
       if (words.size() != 1 || (words[0] != "ascii" && words[0] != "binary" && words[0] != "binary_compressed")) {
         throw ConfigError(path, n, "DATA", "expected ascii, binary or binary_compressed");
+      }
+      // PCD 0.7 requires these lines; given a header without them, PCL's reader sized a buffer
+      // from values it never read (a fuzz finding, tests/fuzz/regressions/fuzz_cloud_pcd).
+      for (const auto& [seen, name] : {std::pair{!h.fields.empty(), "FIELDS"}, std::pair{h.has_size, "SIZE"},
+                                       std::pair{h.has_type, "TYPE"}, std::pair{h.has_width, "WIDTH"}}) {
+        if (!seen) throw ConfigError(path, n, name, std::string("expected a ") + name + " line before DATA");
       }
       h.data = words[0];
       h.data_offset = static_cast<std::uint64_t>(in.tellg());

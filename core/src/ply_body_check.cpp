@@ -1,9 +1,12 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 
 #include "granary/core/config_error.hpp"
 #include "ply_header.hpp"
@@ -24,6 +27,16 @@ bool is_face_index_list(const PlyElement& e, const PlyProperty& p) {
 
 std::string element_field(const PlyElement& e, const PlyProperty& p) { return "element " + e.name + "." + p.name; }
 
+// Whole and finite, tested without a cast: a cast of a value beyond long long is undefined.
+bool is_whole(double v) { return std::isfinite(v) && std::trunc(v) == v; }
+
+// V as the file wrote it, for a message: a count or an index may be any double here.
+std::string value_text(double v) {
+  std::ostringstream out;
+  out << std::setprecision(17) << v;
+  return out.str();
+}
+
 // ASCII data: whitespace-separated values, read in order with their line numbers.
 class AsciiValues {
  public:
@@ -40,7 +53,7 @@ class AsciiValues {
     const std::string& w = words_[pos_++];
     const auto [end, error] = std::from_chars(w.data(), w.data() + w.size(), value);
     if (error != std::errc() || end != w.data() + w.size() ||
-        (integer && value != static_cast<double>(static_cast<long long>(value)))) {
+        (integer && !is_whole(value))) {
       throw ConfigError(
           path, line_, field,
           std::string("expected ") + (integer ? "a whole number" : "a number") + ", got '" + w.substr(0, 40) + "'");
@@ -116,20 +129,19 @@ class BinaryValues {
 }
 
 void check_list_length(double n, const std::string& path, int line, const PlyElement& e, const PlyProperty& p) {
-  if (n < 0 || n > static_cast<double>(kMaxListLength)) {
+  if (!(n >= 0 && n <= static_cast<double>(kMaxListLength)) || !is_whole(n)) {  // NaN fails the first test
     throw ConfigError(path, line, element_field(e, p),
                       "expected a list of 0 to " + std::to_string(kMaxListLength) + " values, got length " +
-                          std::to_string(static_cast<long long>(n)));
+                          value_text(n));
   }
 }
 
 void check_index(double index, std::uint64_t vertices, const std::string& path, int line, const PlyElement& e,
                  const PlyProperty& p, std::uint64_t record) {
-  if (index < 0 || index >= static_cast<double>(vertices)) {
+  if (!(index >= 0 && index < static_cast<double>(vertices)) || !is_whole(index)) {
     throw ConfigError(path, line, element_field(e, p),
-                      "face " + std::to_string(record) + " names vertex " +
-                          std::to_string(static_cast<long long>(index)) + "; the file has " + std::to_string(vertices) +
-                          " vertices");
+                      "face " + std::to_string(record) + " names vertex " + value_text(index) + "; the file has " +
+                          std::to_string(vertices) + " vertices");
   }
 }
 

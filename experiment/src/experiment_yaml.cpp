@@ -73,6 +73,15 @@ void read_success(core::MapReader& evaluation, SuccessThresholds& s) {
   s.max_translation_m = evaluation.positive("success_translation_m", s.max_translation_m);
 }
 
+// Where a scene's relative mesh paths start: the experiment file's directory, or none when SOURCE
+// is a label ("<built-in default>", a sweep cell's name). A label may be of any length, and asked
+// without an error code the file system throws for a name it cannot hold.
+std::string scene_directory(const std::string& source) {
+  std::error_code no_file;
+  if (!std::filesystem::is_regular_file(source, no_file)) return "";
+  return std::filesystem::path(source).parent_path().string();
+}
+
 ExperimentConfig parse_document(const YAML::Node& root, const std::string& source) {
   ExperimentConfig c = default_experiment();
   c.source = source;
@@ -83,8 +92,7 @@ ExperimentConfig parse_document(const YAML::Node& root, const std::string& sourc
   c.seed = static_cast<std::uint64_t>(top.integer("seed", static_cast<int>(c.seed), 0));
 
   core::MapReader scene = core::child_map(top, "scene");
-  const std::filesystem::path parent = std::filesystem::path(source).parent_path();
-  read_scene_block(scene, c.scene, std::filesystem::is_regular_file(source) ? parent.string() : "");
+  read_scene_block(scene, c.scene, scene_directory(source));
 
   core::MapReader robot = core::child_map(top, "robot");
   if (c.scene.robot_xyz_m && !robot.has("xyz_m")) c.T_world_base.translation() = *c.scene.robot_xyz_m;

@@ -16,6 +16,8 @@
 namespace granary::scenes {
 namespace {
 
+constexpr std::uint64_t kMaxFaceVertices = 1000;  // as for PLY's face lists (core/src/ply_body_check.cpp)
+
 using Words = std::vector<std::string>;
 
 Words words_of(const std::string& line) {
@@ -105,7 +107,10 @@ void check_obj(const std::string& path) {
   if (faces == 0) fail(path, 0, "expected faces ('f' lines); the file has none");
 }
 
-// OFF: "[ST][C][N][4]OFF" (counts on the same line or the next), counts, vertices, faces.
+// OFF: "[ST][C][N]OFF", counts on the next line, vertices, faces. The mesh reader reads the counts
+// and each face as a stream of words, not by line, so a line that holds more or fewer words than
+// its record would shift every record after it (a face count read from a colour, say): such lines,
+// and comments, which it does not skip, are refused here.
 void check_off(const std::string& path) {
   std::ifstream in(path);
   int n = 0;
@@ -113,6 +118,9 @@ void check_off(const std::string& path) {
   auto next = [&](Words& w) {
     while (std::getline(in, line)) {
       ++n;
+      if (n > 1 && line.find('#') != std::string::npos) {
+        fail(path, n, "expected no comment in the OFF data ('#'): the mesh reader would read it as data");
+      }
       w = words_of(line);
       if (!w.empty()) return true;
     }
@@ -123,14 +131,14 @@ void check_off(const std::string& path) {
     fail(path, n, "expected an OFF header ('OFF', 'COFF', 'NOFF', ...)");
   }
   if (w.size() > 1 && w[1] == "BINARY") return;  // check_off_header held its counts against the size
-  if (w.size() > 1) {
-    w.erase(w.begin());
-  } else if (!next(w)) {
+  const bool face_colours = w[0].find('C') != std::string::npos;  // the reader takes the rest of such lines
+  // check_off_header refused counts on the magic line: they are on a line of their own.
+  if (!next(w)) {
     fail(path, n, "expected the counts 'vertices faces edges' after the OFF header");
   }
   std::uint64_t nv = 0, nf = 0;
-  if (w.size() < 2 || !is_count(w[0], nv) || !is_count(w[1], nf)) {
-    fail(path, n, "expected the counts 'vertices faces edges', got '" + line.substr(0, 40) + "'");
+  if (w.size() != 3 || !is_count(w[0], nv) || !is_count(w[1], nf)) {
+    fail(path, n, "expected the three counts 'vertices faces edges', got '" + line.substr(0, 40) + "'");
   }
   check_count_limit(nv, path, n, "vertices");
   check_count_limit(nf, path, n, "faces");
@@ -142,8 +150,12 @@ void check_off(const std::string& path) {
   for (std::uint64_t f = 0; f < nf; ++f) {
     if (!next(w)) fail(path, 0, "declares " + std::to_string(nf) + " faces, the file ends after " + std::to_string(f));
     std::uint64_t k = 0;
-    if (!is_count(w[0], k) || k < 3 || w.size() < k + 1)
-      fail(path, n, "face " + std::to_string(f) + ": expected 'n i1 .. in' with n >= 3");
+    if (!is_count(w[0], k) || k < 3 || k > kMaxFaceVertices || w.size() < k + 1 ||
+        (!face_colours && w.size() != k + 1)) {
+      fail(path, n,
+           "face " + std::to_string(f) + ": expected 'n i1 .. in' alone on its line, with 3 <= n <= " +
+               std::to_string(kMaxFaceVertices));
+    }
     for (std::uint64_t j = 1; j <= k; ++j) {
       std::uint64_t v = 0;
       if (!is_count(w[j], v) || v >= nv) {

@@ -58,6 +58,13 @@ void check_off_header(const std::string& path) {
   std::getline(in, magic);
   if (!magic.empty() && magic.back() == '\r') magic.pop_back();
   static const std::regex kMagic("(ST)?C?N?OFF( BINARY)?[ \t]*");
+  // The mesh reader skips the rest of the magic line, so counts written there would be read from
+  // the first vertex instead: refused with the fix, not misread.
+  static const std::regex kCountsOnMagicLine("(ST)?C?N?OFF[ \t]+[0-9].*");
+  if (std::regex_match(magic, kCountsOnMagicLine)) {
+    throw SceneFileError(path, "line 1: expected the counts 'VERTICES FACES EDGES' on line 2, after 'OFF' alone, got '" +
+                                   magic.substr(0, 40) + "'");
+  }
   if (!std::regex_match(magic, kMagic)) {
     throw SceneFileError(path,
                          "line 1: expected an OFF header ([ST][C][N]OFF [BINARY]), got '" + magic.substr(0, 40) + "'");

@@ -132,6 +132,7 @@ struct BadCloud {
 const std::string kPcdHead = "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
 const std::string kPlyHead = "ply\nformat ascii 1.0\n";
 
+// Over 80 lines because it is a table: one row per malformed cloud.
 std::vector<BadCloud> bad_clouds() {
   return {
       {"int_x.pcd", "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE I F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n",
@@ -144,6 +145,10 @@ std::vector<BadCloud> bad_clouds() {
        ":5: COUNT: expected a whole number from 1 to 65536, got '0'"},
       {"two_sizes.pcd", "VERSION .7\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n1 2 3\n",
        ":3: SIZE: expected 3 entries (one per field), got 2"},
+      {"no_size.pcd", "VERSION .7\nFIELDS x y z\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n",
+       ":6: SIZE: expected a SIZE line before DATA"},
+      {"no_width.pcd", "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 0\nDATA binary\n",
+       ":6: WIDTH: expected a WIDTH line before DATA"},
       {"no_z.pcd", "VERSION .7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2\n",
        "FIELDS: expected fields x, y and z"},
       {"short_ascii.pcd", kPcdHead + "WIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n1 2 3\n4 5 6\n",

@@ -86,6 +86,9 @@ mesh("face_missing_vertex.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n", "f
 mesh("huge.off", "OFF\n1000000000 1000000000 0\n0 0 0\n", "huge.off")
 mesh("words.off", "OFF\n3 1 0\n0 0 0\n1 a 0\n0 1 0\n3 0 1 2\n", "words.off")
 mesh("no_counts.off", "OFF\n", "no_counts.off")
+mesh("counts_on_magic_line.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "on line 2")
+mesh("face_with_extra_words.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 255 0 0\n", "alone on its line")
+mesh("comment_in_data.off", "OFF\n3 1 0\n# the vertices\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "no comment")
 mesh("empty.obj", "", "empty.obj")
 quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
 mesh("one_bad_face.obj", quad + "f 1 2 3\nf 1 3 4\nf 1 4 12\n", "one_bad_face.obj")
@@ -192,14 +195,20 @@ case("opt_base_frame_empty", "--base-frame", "register --cloud a=good.pcd --clou
 # The fuzzers' findings (tests/fuzz/regressions), each through the command that reads its kind.
 REGRESSIONS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "regressions")
 for target in sorted(os.listdir(REGRESSIONS)) if os.path.isdir(REGRESSIONS) else []:
-    if not target.startswith("fuzz_mesh_"):
+    if target == "fuzz_sweep":
+        for name in sorted(os.listdir(os.path.join(REGRESSIONS, target))):
+            with open(os.path.join(REGRESSIONS, target, name), "rb") as src:
+                w("fuzz_" + name, src.read())
+            case("sweep_fuzz_" + name.replace(".", "_"), "fuzz_" + name, f"sweep fuzz_{name} --out out")
+        continue
+    if not target.startswith(("fuzz_mesh_", "fuzz_cloud_")):
         continue
     for name in sorted(os.listdir(os.path.join(REGRESSIONS, target))):
         if name == "face_colour_of_complex_face.ply":
             continue  # a valid mesh with a face OpenMesh cannot add: it loads (the finding was a crash)
         with open(os.path.join(REGRESSIONS, target, name), "rb") as src:
             data = src.read()
-        mesh("fuzz_" + name, data, "fuzz_" + name)
+        (mesh if target.startswith("fuzz_mesh_") else cloud)("fuzz_" + name, data, "fuzz_" + name)
 
 with open(os.path.join(out, "cases.txt"), "w") as f:
     for n, e, a in cases: f.write(f"{n}\t{e}\t{a}\n")
