@@ -182,7 +182,35 @@ void check_ascii_data(std::ifstream& in, const PcdHeader& h, const std::string& 
   }
 }
 
+// PCL's header reader does not stop at DATA: it goes on through empty lines, '#' lines and lines
+// that start with a header word, and takes them as header lines (a FIELDS line there empties the
+// fields, and PCL then reads out of bounds). Binary data that starts like that is refused.
+void check_no_header_after_data(std::ifstream& in, const PcdHeader& h, const std::string& path) {
+  static const char* const kWords[] = {"VERSION", "FIELDS", "COLUMNS", "SIZE",   "TYPE", "COUNT",
+                                       "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  std::string head(4096, '\0');
+  in.seekg(static_cast<std::streamoff>(h.data_offset));
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  in.clear();
+  std::istringstream lines(head);
+  for (std::string line; std::getline(lines, line);) {
+    const std::string word = line.substr(0, line.find_first_of(" \t\r"));
+    if (line.empty() || (!word.empty() && word[0] == '#')) continue;
+    for (const char* w : kWords) {
+      if (word.rfind(w, 0) == 0) {
+        throw ConfigError(path, 0, "DATA",
+                          std::string("expected binary data after the DATA line; it starts with a header line ('") +
+                              w + "'), which PCL would read as one");
+      }
+    }
+    return;
+  }
+}
+
 void check_binary_data(std::ifstream& in, const PcdHeader& h, std::uint64_t file_bytes, const std::string& path) {
+  check_no_header_after_data(in, h, path);
+  in.seekg(static_cast<std::streamoff>(h.data_offset));
   const std::uint64_t available = file_bytes - h.data_offset;
   const std::uint64_t needed = h.points * h.point_bytes();
   if (h.data == "binary") {
