@@ -1,6 +1,7 @@
 // End to end: the default experiment, simulated, registered and scored, over five seeds.
 #include <gtest/gtest.h>
 
+#include "granary/experiment/evaluation_set.hpp"
 #include "granary/experiment/experiment.hpp"
 #include "granary/experiment/experiment_runner.hpp"
 #include "granary/experiment/report.hpp"
@@ -20,7 +21,12 @@ class DefaultExperimentTest : public ::testing::TestWithParam<int> {};
 TEST_P(DefaultExperimentTest, GicpRecoversEveryExtrinsicAndBeatsIcp) {
   ExperimentConfig config = parse_experiment(default_experiment_yaml(), "<built-in default>");
   config.seed = static_cast<std::uint64_t>(GetParam());
-  const ExperimentOutcome o = run_experiment(config);
+  // The two methods and the one metric this test judges: the rest of the default run (its other
+  // methods, the fixed-point runs, bound, planes and maps) is ReportTest's, on seed 1.
+  config.pipeline.methods = {registration::Method::kIcp, registration::Method::kGicp};
+  EvaluationSet judged;
+  judged.accuracy_bound = judged.planar_consistency = judged.map_quality = judged.fixed_point = false;
+  const ExperimentOutcome o = run_experiment(config, judged);
 
   ASSERT_EQ(o.star.pairs.size(), 2u);
   for (const std::string sensor : {"front", "rear"}) {
