@@ -95,8 +95,14 @@ PcdHeader read_pcd_header(std::ifstream& in, const std::string& path) {
   PcdHeader h;
   std::string line;
   for (int n = 1; n <= 64 && std::getline(in, line); ++n) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
+    // PCL's header reader skips empty lines only: at a line that starts with a blank (a lone
+    // '\r' of a blank CRLF line too) it ends the header, before FIELDS or DATA.
+    if (line.empty()) continue;
+    if (line[0] == ' ' || line[0] == '\t' || line[0] == '\r') {
+      throw ConfigError(path, n, "", "expected a PCD header line, got one starting with a blank or a carriage return");
+    }
+    if (line.back() == '\r') line.pop_back();
+    if (line[0] == '#') continue;
     std::istringstream first(line);
     std::string key;
     first >> key;
