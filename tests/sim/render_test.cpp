@@ -43,7 +43,7 @@ scenes::Scene empty_hall() {
 }
 
 TEST(RenderTest, TopViewOfAHallLooksThroughTheRoofAtTheGrain) {
-  const core::RgbImage im = render_scene(empty_hall(), {View::kTop, 200, 100});
+  const core::RgbImage im = render_scene(empty_hall(), {View::kTop, 200, 100, {}});
   ASSERT_EQ(im.rgb.size(), 200u * 100u * 3u);
   EXPECT_TRUE(is_shade_of(pixel(im, 100, 50), scenes::SemanticClass::kGrain));
   EXPECT_TRUE(is_shade_of(pixel(im, 100, 30), scenes::SemanticClass::kGrain));
@@ -52,19 +52,19 @@ TEST(RenderTest, TopViewOfAHallLooksThroughTheRoofAtTheGrain) {
 }
 
 TEST(RenderTest, SideViewShowsTheFarWallThroughTheNearOne) {
-  const core::RgbImage im = render_scene(empty_hall(), {View::kSide, 200, 100});
+  const core::RgbImage im = render_scene(empty_hall(), {View::kSide, 200, 100, {}});
   EXPECT_TRUE(is_shade_of(pixel(im, 100, 50), scenes::SemanticClass::kWall));
 }
 
 TEST(RenderTest, SameSceneSameImage) {
   const scenes::Scene scene = scenes::make_silo({});
-  const core::RgbImage a = render_scene(scene, {View::kIso, 120, 80});
-  const core::RgbImage b = render_scene(scene, {View::kIso, 120, 80});
+  const core::RgbImage a = render_scene(scene, {View::kIso, 120, 80, {}});
+  const core::RgbImage b = render_scene(scene, {View::kIso, 120, 80, {}});
   EXPECT_EQ(a.rgb, b.rgb);
 }
 
 TEST(RenderTest, AFramedTopViewMapsWorldPointsByItsScale) {
-  RenderSettings s{View::kTop, 200, 100};
+  RenderSettings s{View::kTop, 200, 100, {}};
   s.frame = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 5, 1));
   const RenderProjection view = render_projection(empty_hall(), s);
   EXPECT_NEAR(view.metres_per_px, 1.06 * 0.05, 1e-9);  // 10 m over 200 px, with the margin
@@ -76,23 +76,23 @@ TEST(RenderTest, AFramedTopViewMapsWorldPointsByItsScale) {
   EXPECT_NEAR(east.x(), 1.0 / view.metres_per_px, 1e-9);
   EXPECT_NEAR(east.y(), 0.0, 1e-9);
   EXPECT_NEAR(north.y(), -1.0 / view.metres_per_px, 1e-9);  // image rows run south
-  EXPECT_NE(render_scene(empty_hall(), s).rgb, render_scene(empty_hall(), {View::kTop, 200, 100}).rgb);
+  EXPECT_NE(render_scene(empty_hall(), s).rgb, render_scene(empty_hall(), {View::kTop, 200, 100, {}}).rgb);
 }
 
 TEST(RenderTest, RejectsAnAbsurdSize) {
-  EXPECT_THROW(render_scene(scenes::make_silo({}), {View::kTop, 4, 4}), std::invalid_argument);
+  EXPECT_THROW(render_scene(scenes::make_silo({}), {View::kTop, 4, 4, {}}), std::invalid_argument);
 }
 
 TEST(RenderTest, WritesAPngAndNamesAFileItCannotWrite) {
   const fs::path png = granary::testing::unique_temp_path("granary_render", ".png");
-  core::write_png(png.string(), render_scene(scenes::make_silo({}), {View::kTop, 32, 32}));
+  core::write_png(png.string(), render_scene(scenes::make_silo({}), {View::kTop, 32, 32, {}}));
   std::ifstream in(png, std::ios::binary);
   char magic[4] = {};
   in.read(magic, 4);
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
   fs::remove(png);
   try {
-    core::write_png("/nonexistent/dir/x.png", render_scene(scenes::make_silo({}), {View::kTop, 32, 32}));
+    core::write_png("/nonexistent/dir/x.png", render_scene(scenes::make_silo({}), {View::kTop, 32, 32, {}}));
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/x.png"), std::string::npos);
@@ -124,7 +124,7 @@ TEST(RenderTest, RayCasterTakesARepairedUserMesh) {
     ASSERT_TRUE(h.normal.allFinite());
   }
   EXPECT_GT(hits, 100);
-  EXPECT_NO_THROW(render_scene(m.scene, {View::kIso, 64, 64}));
+  EXPECT_NO_THROW(render_scene(m.scene, {View::kIso, 64, 64, {}}));
 }
 
 class EveryPresetRenderTest : public ::testing::TestWithParam<std::string> {};
@@ -132,7 +132,7 @@ class EveryPresetRenderTest : public ::testing::TestWithParam<std::string> {};
 TEST_P(EveryPresetRenderTest, RendersFromEveryView) {
   const scenes::Scene scene = scenes::build_scene(scenes::preset_scene(GetParam()));
   for (sim::View view : {sim::View::kTop, sim::View::kSide, sim::View::kIso}) {
-    const core::RgbImage im = sim::render_scene(scene, {view, 96, 60});
+    const core::RgbImage im = sim::render_scene(scene, {view, 96, 60, {}});
     std::size_t drawn = 0;
     for (std::size_t i = 0; i < im.rgb.size(); i += 3) drawn += im.rgb[i] != 236 || im.rgb[i + 1] != 238;
     // The scene fills a good part of the frame (the long corridor seen from the side least).
