@@ -27,8 +27,8 @@ bool is_face_index_list(const PlyElement& e, const PlyProperty& p) {
 
 std::string element_field(const PlyElement& e, const PlyProperty& p) { return "element " + e.name + "." + p.name; }
 
-// Whole and finite, tested without a cast: a cast of a value beyond long long is undefined.
-bool is_whole(double v) { return std::isfinite(v) && std::trunc(v) == v; }
+// Whole and within long long, tested without a cast: a cast of a value beyond it is undefined.
+bool is_whole(double v) { return std::isfinite(v) && std::trunc(v) == v && std::fabs(v) < 9.2e18; }
 
 // V as the file wrote it, for a message: a count or an index may be any double here.
 std::string value_text(double v) {
