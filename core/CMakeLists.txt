@@ -10,7 +10,8 @@ add_library(granary_core
   src/ply_body_check.cpp
   src/png_image.cpp
   src/yaml_text.cpp
-  src/atomic_file.cpp)
+  src/atomic_file.cpp
+  src/number_text.cpp)
 target_include_directories(granary_core PUBLIC include)
 target_include_directories(granary_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 find_package(PNG REQUIRED)

@@ -21,7 +21,8 @@ granary_test_binary(core_tests granary_core
   core/cloud_file_test.cpp
   core/yaml_text_test.cpp
   core/cloud_file_check_test.cpp
-  core/atomic_file_test.cpp)
+  core/atomic_file_test.cpp
+  core/number_text_test.cpp)
 granary_test_binary(scenes_tests granary_scenes
   scenes/scene_test.cpp
   scenes/warehouse_test.cpp

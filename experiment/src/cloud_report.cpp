@@ -1,8 +1,8 @@
 #include "granary/experiment/cloud_report.hpp"
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
+#include "granary/core/number_text.hpp"
 #include "granary/core/pose.hpp"
 #include "granary/experiment/report.hpp"
 #include "granary/metrics/cloud_evaluation.hpp"
@@ -13,12 +13,7 @@ namespace {
 
 using detail::number_or_null;
 
-std::string num(double v, int precision) {
-  if (!std::isfinite(v)) return "n/a";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", precision, v);
-  return buffer;
-}
+std::string num(double v, int precision) { return core::fixed_text(v, precision); }
 
 }  // namespace
 

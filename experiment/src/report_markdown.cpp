@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "granary/core/number_text.hpp"
 #include "granary/core/pose.hpp"
 #include "granary/experiment/report.hpp"
 #include "granary/experiment/top_view.hpp"
@@ -12,12 +13,7 @@
 namespace granary::experiment {
 namespace {
 
-std::string num(double v, int precision) {
-  if (!std::isfinite(v)) return "n/a";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", precision, v);
-  return buffer;
-}
+std::string num(double v, int precision) { return core::fixed_text(v, precision); }
 
 std::string sci(double v) {
   if (!std::isfinite(v)) return "n/a";

@@ -1,11 +1,12 @@
 #include "granary/studies/axis_bias.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <sstream>
 #include <tuple>
+
+#include "granary/core/number_text.hpp"
 
 namespace granary::studies {
 namespace {
@@ -21,12 +22,7 @@ double t975(std::size_t dof) {
   return 1.95996 + (1.95996 * 1.95996 * 1.95996 + 1.95996) / (4.0 * d);
 }
 
-std::string num(double v, int precision) {
-  if (!std::isfinite(v)) return "n/a";
-  char text[40];
-  std::snprintf(text, sizeof text, "%.*f", precision, v);
-  return text;
-}
+std::string num(double v, int precision) { return core::fixed_text(v, precision); }
 
 using Key = std::tuple<int, std::string, std::string, std::string, std::string>;  // cell, sensor, target, method, of
 

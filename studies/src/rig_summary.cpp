@@ -2,21 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <sstream>
 #include <tuple>
 
+#include "granary/core/number_text.hpp"
+
 namespace granary::studies {
 namespace {
 
-std::string num(double v, int precision) {
-  if (!std::isfinite(v)) return "n/a";
-  char text[40];
-  std::snprintf(text, sizeof text, "%.*f", precision, v);
-  return text;
-}
+std::string num(double v, int precision) { return core::fixed_text(v, precision); }
 
 double number(const nlohmann::json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::numeric_limits<double>::quiet_NaN();

@@ -14,6 +14,7 @@
 
 #include "granary/core/atomic_file.hpp"
 #include "granary/core/config_error.hpp"
+#include "granary/core/number_text.hpp"
 #include "granary/core/png_image.hpp"
 
 namespace granary::studies {
@@ -21,12 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string num(double v, int precision) {
-  if (!std::isfinite(v)) return "n/a";
-  char text[40];
-  std::snprintf(text, sizeof text, "%.*f", precision, v);
-  return text;
-}
+std::string num(double v, int precision) { return core::fixed_text(v, precision); }
 
 std::string params_text(const std::string& params) {
   const auto j = nlohmann::json::parse(params, nullptr, false);
