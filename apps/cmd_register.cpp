@@ -11,6 +11,7 @@
 #include "granary/core/config_error.hpp"
 #include "granary/core/motion.hpp"
 #include "granary/core/pose.hpp"
+#include "granary/core/progress.hpp"
 #include "granary/experiment/cloud_registration.hpp"
 #include "granary/experiment/extrinsics.hpp"
 #include "granary/experiment/pipeline_config.hpp"
@@ -29,6 +30,7 @@ struct RegisterOptions {
   std::vector<double> velocity_mps;  // empty: not moving
   double yaw_rate_deg_s = 0.0;
   int threads = 0;
+  bool quiet = false;
 };
 
 int run(const RegisterOptions& options) {
@@ -57,8 +59,9 @@ int run(const RegisterOptions& options) {
     throw core::ConfigError("--yaw-rate-deg-s", 0, "", "expected a finite number");
   motion.yaw_rate_radps = core::deg_to_rad(options.yaw_rate_deg_s);
   core::require_writable_directory(options.out, "--out");
-  const experiment::CloudRegistrationOutcome outcome =
-      experiment::register_clouds(clouds, initial, options.init.empty() ? "--init" : options.init, config, {}, motion);
+  core::TerminalProgress terminal(!options.quiet);
+  const experiment::CloudRegistrationOutcome outcome = experiment::register_clouds(
+      clouds, initial, options.init.empty() ? "--init" : options.init, config, {}, motion, terminal.callback());
   experiment::write_cloud_outputs(outcome, options.out);
   std::cout << experiment::cloud_table(outcome);
   std::cout << "\nwrote " << options.out << "/extrinsics_est.yaml (+ .urdf, _static_tf.txt), " << options.out
@@ -87,6 +90,7 @@ Command add_register_command(CLI::App& app) {
   cmd->add_option("--yaw-rate-deg-s", options->yaw_rate_deg_s,
                   "the robot's yaw rate during the scans (deg/s): deskew every scan first");
   cmd->add_option("--out", options->out, "output directory")->capture_default_str();
+  cmd->add_flag("--quiet", options->quiet, "no progress line on a terminal's stderr");
   add_threads_option(cmd, options->threads);
   return {cmd, [options] { return run(*options); }};
 }

@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "granary/core/atomic_file.hpp"
 #include "granary/core/config_error.hpp"
+#include "granary/core/progress.hpp"
 #include "granary/experiment/experiment.hpp"
 #include "granary/experiment/experiment_runner.hpp"
 #include "granary/experiment/report.hpp"
@@ -23,6 +24,7 @@ struct RunOptions {
   std::string out = "granary-out";
   std::optional<std::uint64_t> seed;
   int threads = 0;
+  bool quiet = false;
 };
 
 int run(const RunOptions& options) {
@@ -40,9 +42,10 @@ int run(const RunOptions& options) {
   std::cout << "granary: running '" << config.name << "' (" << config.source << "), seed " << config.seed << ": "
             << config.rig.sensors.size() << " sensors, " << static_cast<long long>(beams) << " beams per frame\n"
             << std::flush;
+  core::TerminalProgress terminal(!options.quiet);
   experiment::ExperimentOutcome outcome;
   try {
-    outcome = experiment::run_experiment(config);
+    outcome = experiment::run_experiment(config, {}, terminal.callback());
   } catch (const registration::PipelineError& e) {  // the rig or the pipeline fields of this file
     throw core::ConfigError(config.source, 0, "", e.what());
   }
@@ -64,6 +67,7 @@ Command add_run_command(CLI::App& app) {
   cmd->add_option("experiment", options->experiment,
                   "experiment YAML (default: the built-in experiments/default.yaml)");
   cmd->add_option("--out", options->out, "output directory")->capture_default_str();
+  cmd->add_flag("--quiet", options->quiet, "no progress line on a terminal's stderr");
   add_seed_option(cmd, options->seed);
   add_threads_option(cmd, options->threads);
   return {cmd, [options] { return run(*options); }};

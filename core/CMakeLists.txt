@@ -11,7 +11,8 @@ add_library(granary_core
   src/png_image.cpp
   src/yaml_text.cpp
   src/atomic_file.cpp
-  src/number_text.cpp)
+  src/number_text.cpp
+  src/progress.cpp)
 target_include_directories(granary_core PUBLIC include)
 target_include_directories(granary_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 find_package(PNG REQUIRED)

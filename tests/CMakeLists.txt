@@ -22,7 +22,8 @@ granary_test_binary(core_tests granary_core
   core/yaml_text_test.cpp
   core/cloud_file_check_test.cpp
   core/atomic_file_test.cpp
-  core/number_text_test.cpp)
+  core/number_text_test.cpp
+  core/progress_test.cpp)
 granary_test_binary(scenes_tests granary_scenes
   scenes/scene_test.cpp
   scenes/warehouse_test.cpp
@@ -81,7 +82,8 @@ granary_test_binary(experiment_tests granary_experiment
   experiment/accuracy_bound_monte_carlo_test.cpp
   experiment/fixed_point_test.cpp
   experiment/rig_errors_test.cpp
-  experiment/reference_rule_test.cpp)
+  experiment/reference_rule_test.cpp
+  experiment/run_progress_test.cpp)
 granary_test_binary(studies_tests granary_studies
   studies/sweep_spec_test.cpp
   studies/sweep_runner_test.cpp
@@ -103,7 +105,8 @@ granary_test_binary(apps_tests granary_studies
   apps/disk_full_cli_test.cpp
   apps/malformed_input_cli_test.cpp
   apps/summary_floor_cli_test.cpp
-  apps/photo_cli_test.cpp)
+  apps/photo_cli_test.cpp
+  apps/progress_cli_test.cpp)
 add_dependencies(apps_tests granary)
 
 # The layering (docs/conventions.md#layers): no #include or link reaches a layer above, and the

@@ -96,7 +96,7 @@ Extrinsics identity_start(const std::vector<CloudInput>& clouds, const std::stri
 CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, const Extrinsics& initial,
                                          const std::string& initial_source, const PipelineConfig& config,
                                          const metrics::PointToPlaneSettings& evaluation,
-                                         const core::BaseMotion& motion) {
+                                         const core::BaseMotion& motion, const core::ProgressFn& progress) {
   if (clouds.size() < 2) throw core::ConfigError("--cloud", 0, "", "expected at least two clouds NAME=FILE");
   CloudRegistrationOutcome out;
   out.config = config;
@@ -107,7 +107,7 @@ CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, 
   if (const auto e = detail::unknown_sensor_name(config.settings, names, "cloud")) {
     throw core::ConfigError(config.source, 0, e->field, e->expected);
   }
-  out.star = registration::register_star(out.sensors, config.settings);
+  out.star = registration::register_star(out.sensors, config.settings, progress);
   score_clouds(config, evaluation, out);
   return out;
 }

@@ -136,8 +136,10 @@ std::string pair_kind(sim::Density a, sim::Density b) {
   return a == sim::Density::kDense ? "dense-dense" : "sparse-sparse";
 }
 
-std::vector<SimulatedSensor> simulate_sensors(const ExperimentConfig& config, const scenes::Scene& scene) {
+std::vector<SimulatedSensor> simulate_sensors(const ExperimentConfig& config, const scenes::Scene& scene,
+                                              const core::ProgressFn& progress) {
   const sim::RayCaster caster(scene);
+  core::StageProgress simulated(progress, "sensors simulated", config.rig.sensors.size());
   std::vector<SimulatedSensor> sensors;
   for (const auto& mount : config.rig.sensors) {
     SimulatedSensor s;
@@ -152,6 +154,7 @@ std::vector<SimulatedSensor> simulate_sensors(const ExperimentConfig& config, co
     s.scan = sim::simulate_scan(caster, scene, request);
     s.T_base_sensor_init = sim::perturb(mount.T_base_sensor, config.initial_error, config.seed, mount.name);
     sensors.push_back(std::move(s));
+    simulated.tick();
   }
   return sensors;
 }
@@ -159,8 +162,9 @@ std::vector<SimulatedSensor> simulate_sensors(const ExperimentConfig& config, co
 namespace {
 
 // The run's first step: every sensor's scan, deskewed when the experiment asks for it.
-void simulate(const ExperimentConfig& config, const scenes::Scene& scene, ExperimentOutcome& out) {
-  out.sensors = simulate_sensors(config, scene);
+void simulate(const ExperimentConfig& config, const scenes::Scene& scene, ExperimentOutcome& out,
+              const core::ProgressFn& progress) {
+  out.sensors = simulate_sensors(config, scene, progress);
   if (config.deskew && config.motion.moving()) {
     // As a LiDAR odometry front end would: every point into its sensor's frame at t = 0.
     for (auto& s : out.sensors) s.scan = core::deskew(s.scan, config.motion, s.mount.T_base_sensor);
@@ -168,14 +172,15 @@ void simulate(const ExperimentConfig& config, const scenes::Scene& scene, Experi
 }
 
 // The pipeline on the simulated clouds, from the perturbed extrinsics: it sees no truth.
-registration::StarResult register_sensors(const ExperimentConfig& config, const ExperimentOutcome& out) {
+registration::StarResult register_sensors(const ExperimentConfig& config, const ExperimentOutcome& out,
+                                          const core::ProgressFn& progress) {
   std::vector<registration::SensorCloud> clouds;
   for (const auto& s : out.sensors) clouds.push_back({s.mount.name, xyz_of(s.scan), s.T_base_sensor_init});
   // The verdict judges each correction against the initial error this experiment draws.
   registration::PipelineSettings pipeline = config.pipeline;
   pipeline.registration.convergence.prior_rotation_sigma_rad = config.initial_error.rotation_sigma_rad;
   pipeline.registration.convergence.prior_translation_sigma_m = config.initial_error.translation_sigma_m;
-  return registration::register_star(clouds, pipeline);
+  return registration::register_star(clouds, pipeline, progress);
 }
 
 // One registration against truth: its pose errors (and the initial one's) and its
@@ -312,11 +317,12 @@ std::vector<std::vector<char>> overlap_masks(const ExperimentOutcome& out) {
 
 // Map quality of the merged overlap under the initial extrinsics, each method's and the truth:
 // the same points under every set.
-std::vector<MapEvaluation> score_maps(const ExperimentOutcome& out) {
+std::vector<MapEvaluation> score_maps(const ExperimentOutcome& out, const core::ProgressFn& progress) {
   std::vector<std::string> map_extrinsics = {"initial"};
   for (auto method : out.config.pipeline.methods) map_extrinsics.push_back(registration::to_string(method));
   map_extrinsics.push_back("truth");
   const std::vector<std::vector<char>> in_overlap = overlap_masks(out);
+  core::StageProgress scored(progress, "maps scored", map_extrinsics.size());
   std::vector<MapEvaluation> maps;
   for (const auto& name : map_extrinsics) {
     const MergedCloud merged = merged_cloud(out, name);
@@ -327,6 +333,7 @@ std::vector<MapEvaluation> score_maps(const ExperimentOutcome& out) {
       if (in_overlap[s][next[s]++]) overlap.push_back((*merged.cloud)[k]);
     }
     maps.push_back({name, metrics::map_quality(overlap, out.config.map_quality)});
+    scored.tick();
   }
   return maps;
 }
@@ -337,25 +344,30 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-ExperimentOutcome run_experiment(const ExperimentConfig& config, const EvaluationSet& evaluation) {
+ExperimentOutcome run_experiment(const ExperimentConfig& config, const EvaluationSet& evaluation,
+                                 const core::ProgressFn& progress) {
   ExperimentOutcome out;
   out.config = config;
   out.evaluation = evaluation;
   const auto start = std::chrono::steady_clock::now();
   const scenes::Scene scene = scenes::build_scene(config.scene, &out.scene_warnings);
-  simulate(config, scene, out);
+  simulate(config, scene, out, progress);
   out.simulation_ms = ms_since(start);
 
-  out.star = register_sensors(config, out);
+  out.star = register_sensors(config, out, progress);
   for (const auto& reg : out.star.registrations) out.rows.push_back(score_result(out, reg));
-  if (evaluation.fixed_point) detail::run_fixed_point(out);
+  if (evaluation.fixed_point) detail::run_fixed_point(out, progress);
   if (evaluation.point_to_plane) score_floors(out);
 
   const auto eval_start = std::chrono::steady_clock::now();
   if (evaluation.accuracy_bound || evaluation.planar_consistency) {
-    for (const auto& pair : out.star.pairs) out.pairs.push_back(score_pair(out, scene, pair));
+    core::StageProgress scored(progress, "pairs scored", out.star.pairs.size());
+    for (const auto& pair : out.star.pairs) {
+      out.pairs.push_back(score_pair(out, scene, pair));
+      scored.tick();
+    }
   }
-  if (evaluation.map_quality) out.maps = score_maps(out);
+  if (evaluation.map_quality) out.maps = score_maps(out, progress);
   out.evaluation_ms = ms_since(eval_start);
   return out;
 }

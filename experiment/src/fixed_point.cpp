@@ -6,8 +6,9 @@
 
 namespace granary::experiment::detail {
 
-void run_fixed_point(ExperimentOutcome& out) {
+void run_fixed_point(ExperimentOutcome& out, const core::ProgressFn& progress) {
   const registration::RegistrationSettings& settings = out.config.pipeline.registration;
+  core::StageProgress ran(progress, "fixed-point runs", out.rows.size());
   tbb::parallel_for(std::size_t{0}, out.rows.size(), [&](std::size_t k) {
     ResultRow& row = out.rows[k];
     const registration::PairRegistration& reg = row.registration;
@@ -25,6 +26,7 @@ void run_fixed_point(ExperimentOutcome& out) {
         T_base_target_init.inverse() * fp.result.T_target_source * T_base_source_init;
     fp.drift = metrics::pose_error(row.T_target_source_gt, T_target_source);
     row.fixed_point = fp;
+    ran.tick();
   });
 }
 

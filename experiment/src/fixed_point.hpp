@@ -7,6 +7,6 @@
 namespace granary::experiment::detail {
 
 // Fills every row's `drift` (rows in star order, as run_experiment leaves them).
-void run_fixed_point(ExperimentOutcome& out);
+void run_fixed_point(ExperimentOutcome& out, const core::ProgressFn& progress = {});
 
 }  // namespace granary::experiment::detail

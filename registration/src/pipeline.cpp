@@ -153,7 +153,8 @@ PreparedPair prepare_pair(const SensorCloud& source, const SensorCloud& target, 
   return pair;
 }
 
-StarResult register_star(const std::vector<SensorCloud>& sensors, const PipelineSettings& settings) {
+StarResult register_star(const std::vector<SensorCloud>& sensors, const PipelineSettings& settings,
+                         const core::ProgressFn& progress) {
   settings.validate();
   StarResult star;
   const std::vector<SensorFootprint> footprints = learn_footprints(sensors, settings.footprint);
@@ -179,12 +180,14 @@ StarResult register_star(const std::vector<SensorCloud>& sensors, const Pipeline
   // Every pair and method is independent: run them at once, each into its own slot.
   const std::size_t methods = settings.methods.size();
   std::vector<RegistrationResult> results(star.edges.size() * methods);
+  core::StageProgress registered(progress, "registrations", results.size());
   tbb::parallel_for(std::size_t{0}, results.size(), [&](std::size_t k) {
     const PreparedPair& pair = star.pairs[k / methods];
     results[k] = register_pair(settings.methods[k % methods], *pair.source_base, *pair.target_base,
                                Eigen::Isometry3d::Identity(), settings.registration);
     judge_result(pair, sensor_named(sensors, pair.source), sensor_named(sensors, pair.target),
                  settings.registration.convergence, results[k]);
+    registered.tick();
   });
 
   for (std::size_t e = 0; e < star.edges.size(); ++e) {

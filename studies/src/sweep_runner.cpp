@@ -1,15 +1,13 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <mutex>
 
 #include "granary/core/config_error.hpp"
+#include "granary/core/progress.hpp"
 #include "granary/experiment/experiment_runner.hpp"
 #include "granary/experiment/report.hpp"
 #include "granary/registration/pipeline.hpp"
@@ -35,31 +33,25 @@ std::string params_json(const SweepCell& cell) {
   return j.dump();
 }
 
-// A one-line progress bar on a terminal: done / total, rate, ETA.
-class Progress {
- public:
-  Progress(std::size_t total, bool enabled) : total_(total), enabled_(enabled && isatty(STDERR_FILENO)) {}
-  void tick() {
-    const std::size_t done = ++done_;
-    if (!enabled_) return;
-    std::lock_guard<std::mutex> lock(mutex_);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double rate = s > 0 ? double(done) / s : 0.0;
-    const double eta = rate > 0 ? double(total_ - done) / rate : 0.0;
-    const int width = 30;
-    const int filled = total_ ? static_cast<int>(width * done / total_) : width;
-    std::fprintf(stderr, "\r[%s%s] %zu/%zu trials, %.2f trials/s, ETA %.0f s ", std::string(filled, '#').c_str(),
-                 std::string(width - filled, ' ').c_str(), done, total_, rate, eta);
-    if (done == total_) std::fprintf(stderr, "\n");
+// One trial, its report into `report`; a trial that throws (bad geometry for its cell) is a
+// stored result with its error, not the end of the sweep.
+StoredTrial run_trial(const SweepSpec& spec, const SweepTrial& t, nlohmann::json& report) {
+  StoredTrial row;
+  row.trial = t.key;
+  row.cell = t.cell;
+  row.seed = t.seed;
+  row.params = params_json(spec.cells[static_cast<std::size_t>(t.cell)]);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    report = experiment::report_json(experiment::run_experiment(t.config, spec.evaluation));
+    row.status = "ok";
+  } catch (const std::exception& e) {
+    row.status = "error";
+    row.error = e.what();
   }
-
- private:
-  std::size_t total_;
-  bool enabled_;
-  std::atomic<std::size_t> done_{0};
-  std::mutex mutex_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
+  row.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return row;
+}
 
 }  // namespace
 
@@ -110,30 +102,17 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const std::string& dir, const S
   summary.total = mine.size();
   summary.skipped = mine.size() - pending.size();
   std::atomic<std::size_t> failed{0};
-  Progress progress(pending.size(), !options.quiet);
+  core::TerminalProgress terminal(!options.quiet);
+  core::StageProgress progress(terminal.callback(), "trials", pending.size());
 
   tbb::task_arena arena(options.jobs);
   arena.execute([&] {
     tbb::parallel_for(
         std::size_t{0}, pending.size(),
         [&](std::size_t i) {
-          const SweepTrial& t = *pending[i];
-          StoredTrial row;
-          row.trial = t.key;
-          row.cell = t.cell;
-          row.seed = t.seed;
-          row.params = params_json(spec.cells[static_cast<std::size_t>(t.cell)]);
           nlohmann::json report;
-          const auto start = std::chrono::steady_clock::now();
-          try {
-            report = experiment::report_json(experiment::run_experiment(t.config, spec.evaluation));
-            row.status = "ok";
-          } catch (const std::exception& e) {  // bad geometry for this cell: a result, not the end of the sweep
-            row.status = "error";
-            row.error = e.what();
-            ++failed;
-          }
-          row.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+          const StoredTrial row = run_trial(spec, *pending[i], report);
+          if (row.status != "ok") ++failed;
           store.add_trial(row, report);
           progress.tick();
         },

@@ -9,6 +9,7 @@
 
 #include "granary/core/lidar_point.hpp"
 #include "granary/core/motion.hpp"
+#include "granary/core/progress.hpp"
 #include "granary/experiment/extrinsics.hpp"
 #include "granary/experiment/pipeline_config.hpp"
 #include "granary/metrics/cloud_evaluation.hpp"
@@ -47,11 +48,11 @@ Extrinsics identity_start(const std::vector<CloudInput>& clouds, const std::stri
 // extrinsics, a duplicate name or a cloud named like the base frame; PipelineError for clouds
 // that cannot be registered. With a moving `motion`, every scan is first deskewed into its
 // sensor's frame at its start (the clouds need per-point time, load_timed_scan), through its
-// initial extrinsic.
+// initial extrinsic. `progress` hears of each finished registration.
 CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, const Extrinsics& initial,
                                          const std::string& initial_source, const PipelineConfig& config,
                                          const metrics::PointToPlaneSettings& evaluation = {},
-                                         const core::BaseMotion& motion = {});
+                                         const core::BaseMotion& motion = {}, const core::ProgressFn& progress = {});
 
 nlohmann::json cloud_report_json(const CloudRegistrationOutcome& outcome);
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "granary/core/lidar_point.hpp"
+#include "granary/core/progress.hpp"
 #include "granary/experiment/evaluation_set.hpp"
 #include "granary/experiment/experiment.hpp"
 #include "granary/metrics/accuracy_bound.hpp"
@@ -87,10 +88,14 @@ std::string pair_kind(sim::Density a, sim::Density b);
 
 // Every LiDAR of the rig simulated in the experiment's scene and its initial extrinsic drawn:
 // the first stage of run_experiment, and all of `granary simulate`.
-std::vector<SimulatedSensor> simulate_sensors(const ExperimentConfig& config, const scenes::Scene& scene);
+std::vector<SimulatedSensor> simulate_sensors(const ExperimentConfig& config, const scenes::Scene& scene,
+                                              const core::ProgressFn& progress = {});
 
-// Computes the pose errors and the metrics of `evaluation` (by default every one).
-ExperimentOutcome run_experiment(const ExperimentConfig& config, const EvaluationSet& evaluation = {});
+// Computes the pose errors and the metrics of `evaluation` (by default every one). `progress`
+// hears each stage in turn: "sensors simulated", "registrations", "fixed-point runs" (with the
+// fixed-point test), "pairs scored" (with the bound or planar consistency), "maps scored".
+ExperimentOutcome run_experiment(const ExperimentConfig& config, const EvaluationSet& evaluation = {},
+                                 const core::ProgressFn& progress = {});
 
 // The merged cloud of `outcome` in the reference's frame with each source moved by its
 // T_target_source under `extrinsics` ("initial", a method name, or "truth"), and for each point

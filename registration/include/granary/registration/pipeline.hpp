@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "granary/core/progress.hpp"
 #include "granary/registration/cloud.hpp"
 #include "granary/registration/method.hpp"
 #include "granary/registration/overlap.hpp"
@@ -113,6 +114,8 @@ PreparedPair prepare_pair(const SensorCloud& source, const SensorCloud& target, 
 // spanning tree where needed). The reference keeps its initial extrinsic: LiDAR-to-LiDAR
 // registration cannot observe it. Throws PipelineError for input that cannot be registered
 // (an unknown reference, a sensor that overlaps nothing, a crop that leaves too few points).
-StarResult register_star(const std::vector<SensorCloud>& sensors, const PipelineSettings& settings);
+// `progress` hears of each finished registration (stage "registrations").
+StarResult register_star(const std::vector<SensorCloud>& sensors, const PipelineSettings& settings,
+                         const core::ProgressFn& progress = {});
 
 }  // namespace granary::registration
