@@ -59,7 +59,8 @@ granary_test_binary(registration_tests granary_registration
   registration/convergence_test.cpp
   registration/native_engine_test.cpp
   registration/pipeline_test.cpp
-  registration/topology_test.cpp)
+  registration/topology_test.cpp
+  registration/openmp_single_thread_test.cpp)
 granary_test_binary(metrics_tests granary_metrics
   metrics/pose_error_test.cpp
   metrics/point_to_plane_test.cpp
@@ -120,6 +121,10 @@ foreach(binary registration_tests metrics_tests)
   add_test(NAME ${binary}_load_no_embree
            COMMAND sh -c "ldd \"$<TARGET_FILE:${binary}>\" > \"$<TARGET_FILE:${binary}>.ldd\" && ! grep -i embree \"$<TARGET_FILE:${binary}>.ldd\"")
 endforeach()
+# PCL's OpenMP regions of one thread reach registration/src/openmp_single_thread.cpp only if the
+# executable exports it.
+add_test(NAME granary_exports_its_gomp_parallel
+         COMMAND sh -c "nm -D --defined-only \"$<TARGET_FILE:granary>\" | grep -w GOMP_parallel")
 # One concept a file and a function (docs/conventions.md#sizes-and-format).
 add_test(NAME sizes_hold COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-sizes)
 add_test(NAME sizes_check_catches_long_files_and_functions
