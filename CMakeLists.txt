@@ -36,6 +36,8 @@ add_subdirectory(photo)
 add_subdirectory(metrics)
 add_subdirectory(experiment)
 add_subdirectory(studies)
+# What the fuzzers (tests/fuzz) drive: the file readers and the experiment and sweep parsers.
+granary_fuzz_coverage(granary_core granary_scenes granary_sim granary_experiment granary_studies)
 add_subdirectory(apps)
 add_subdirectory(tests)
 add_subdirectory(benchmarks)

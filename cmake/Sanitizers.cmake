@@ -11,11 +11,12 @@ if(GRANARY_FUZZ)
 endif()
 
 if(GRANARY_SANITIZE)
-  # -O1 -g0 keep the cold build and the instrumented suite inside the CI budget; a finding still
-  # names the functions (the symbol table), which is what a first look needs. No NDEBUG: the
-  # asserts of granary, Eigen and PCL's headers check too.
-  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -g0")
-  set(CMAKE_C_FLAGS_RELEASE "-O1 -g0")
+  # -O2 -g0: at -O1 clang leaves Eigen's and Ceres' expression templates (coeff(), Jet
+  # arithmetic) as calls, each instrumented, and the suite ran 20-100 times slower than Release
+  # (docs/benchmarks.md#ci); -O2 inlines them and builds in the same time. A finding still names
+  # the functions (the symbol table). No NDEBUG: the asserts of granary, Eigen and PCL check too.
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -g0")
+  set(CMAKE_C_FLAGS_RELEASE "-O2 -g0")
   # Every UB report is a failure, not a line in a log nobody reads.
   set(granary_sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_compile_options(${granary_sanitize_flags})
@@ -27,7 +28,26 @@ if(GRANARY_SANITIZE)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
-if(GRANARY_FUZZ)
-  # Coverage feedback in all of granary's code, so libFuzzer sees past the fuzz target itself.
-  add_compile_options(-fsanitize=fuzzer-no-link)
-endif()
+# Coverage feedback for libFuzzer in the targets given: the readers the fuzzers drive and what
+# they call, so libFuzzer sees past the fuzz target itself. Only there: the rest of the suite
+# (ray casting, registration, the bundle adjustment) runs in this tree too, and every edge
+# counter would slow it for no fuzzer's benefit.
+function(granary_fuzz_coverage)
+  if(GRANARY_FUZZ)
+    foreach(target IN LISTS ARGN)
+      target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+    endforeach()
+  endif()
+endfunction()
+
+# Sources that only configure and call a PCL algorithm whose code is all template headers
+# (registration/src/{icp,gicp,ndt,point_to_plane_icp}.cpp): compiled as Debian compiles PCL's
+# libraries, uninstrumented. Instrumented, PCL's registration loops took most of the sanitizer
+# suite's time, far beyond the CI budget (docs/benchmarks.md#ci). What they allocate is still
+# ASan's memory, and granary's code on both sides of each call stays checked.
+function(granary_uninstrumented_sources)
+  if(GRANARY_SANITIZE)
+    set_source_files_properties(${ARGN} DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} PROPERTIES
+                                COMPILE_OPTIONS "-fno-sanitize=address,undefined")
+  endif()
+endfunction()

@@ -26,3 +26,4 @@ granary_target_options(granary_registration)
 target_link_options(granary_registration INTERFACE "LINKER:--undefined=GOMP_parallel"
                     "LINKER:--export-dynamic-symbol=GOMP_parallel")
 target_link_libraries(granary_registration PRIVATE ${CMAKE_DL_LIBS})
+granary_uninstrumented_sources(src/icp.cpp src/gicp.cpp src/ndt.cpp src/point_to_plane_icp.cpp)

@@ -5,6 +5,7 @@ function(granary_fuzz_target name library)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ${library})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  granary_fuzz_coverage(${name})
   granary_target_options(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
   # Given files, not directories, a fuzz target runs each once and fuzzes nothing.
