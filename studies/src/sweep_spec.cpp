@@ -32,6 +32,15 @@ std::vector<std::string> split_path(const std::string& dotted) {
   return parts;
 }
 
+// A swept field must name a place in the experiment: no empty name, no empty segment.
+void check_field_path(core::MapReader& r, const std::string& where, const std::string& field) {
+  const bool empty_segment = field.empty() || field.front() == '.' || field.back() == '.' ||
+                             field.find("..") != std::string::npos;
+  if (empty_segment) {
+    r.fail(where, "expected a dotted experiment field such as pipeline.voxel_leaf_m, got '" + field + "'");
+  }
+}
+
 // The element of `list` that a path segment names.
 std::size_t list_index(const YAML::Node& list, const std::string& segment, core::MapReader& spec,
                        const std::string& field) {
@@ -51,6 +60,7 @@ std::size_t list_index(const YAML::Node& list, const std::string& segment, core:
 // creating maps on the way. A number segment indexes a list.
 void set_path(YAML::Node root, const std::vector<std::string>& parts, const YAML::Node& value, core::MapReader& spec,
               const std::string& field) {
+  if (parts.empty()) spec.fail(field, "expected a dotted experiment field");
   YAML::Node node = root;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     const std::string& p = parts[i];
@@ -174,6 +184,7 @@ void read_grid(core::MapReader& r, SweepSpec& spec) {
   spec.cells = {SweepCell{}};
   for (const auto& kv : g) {
     const std::string field = kv.first.Scalar();
+    check_field_path(r, "grid", field);
     if (!kv.second.IsSequence() || kv.second.size() == 0)
       r.fail("grid." + field, "expected a non-empty list of values");
     if (std::find(spec.swept_fields.begin(), spec.swept_fields.end(), field) != spec.swept_fields.end())
@@ -208,6 +219,7 @@ void read_random(core::MapReader& r, SweepSpec& spec) {
   std::vector<std::tuple<std::string, double, double>> ranges;
   for (const auto& kv : rr.node("fields")) {
     const std::string field = kv.first.Scalar();
+    check_field_path(rr, "fields", field);
     core::MapReader f = core::child_map(fields, field);
     const double lo = f.number("min", 0.0);
     const double hi = f.number("max", 0.0);

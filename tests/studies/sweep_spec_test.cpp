@@ -230,6 +230,17 @@ TEST(SweepSpecTest, AMalformedSpecIsRejectedNamingTheField) {
             "spec.yaml:1: random.fields.seed.step: is not a known field");
 }
 
+// A swept field that names no place in the experiment (fuzz_sweep's finding: an empty key
+// reached the path setter as a path of no segments).
+TEST(SweepSpecTest, AnEmptyFieldNameOrSegmentIsRejected) {
+  const std::string expected = ": expected a dotted experiment field such as pipeline.voxel_leaf_m, got '";
+  EXPECT_EQ(error_of("grid:\n  : [0.1, 0.2]\n"), "spec.yaml:2: grid" + expected + "'");
+  EXPECT_EQ(error_of("grid:\n  pipeline..voxel_leaf_m: [0.1]\n"), "spec.yaml:2: grid" + expected + "pipeline..voxel_leaf_m'");
+  EXPECT_EQ(error_of("grid:\n  seed.: [1]\n"), "spec.yaml:2: grid" + expected + "seed.'");
+  EXPECT_EQ(error_of("random: {fields: {.seed: {min: 1, max: 2}}}\n"),
+            "spec.yaml:1: random.fields" + expected + ".seed'");
+}
+
 // Two trials with one key would be one stored row: the sweep could never be complete.
 TEST(SweepSpecTest, ASeedListedTwiceIsRejected) {
   EXPECT_EQ(error_of("seeds: [1, 2, 1]\n"), "spec.yaml:1: seeds: expected distinct seeds, got 1 twice");
