@@ -12,9 +12,9 @@ endif()
 
 if(GRANARY_SANITIZE)
   # -O2 -g0: at -O1 clang leaves Eigen's and Ceres' expression templates (coeff(), Jet
-  # arithmetic) as calls, each instrumented, and the suite ran 20-100 times slower than Release
-  # (docs/benchmarks.md#ci); -O2 inlines them and builds in the same time. A finding still names
-  # the functions (the symbol table). No NDEBUG: the asserts of granary, Eigen and PCL check too.
+  # arithmetic) as calls, each instrumented, and the suite outgrew the CI budget
+  # (docs/benchmarks.md#ci has the times); -O2 inlines them and builds no slower. A finding still
+  # names the functions (the symbol table). No NDEBUG: the asserts of granary, Eigen and PCL check too.
   set(CMAKE_CXX_FLAGS_RELEASE "-O2 -g0")
   set(CMAKE_C_FLAGS_RELEASE "-O2 -g0")
   # Every UB report is a failure, not a line in a log nobody reads.

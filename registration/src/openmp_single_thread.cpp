@@ -7,7 +7,8 @@
 // (docs/benchmarks.md#openmp-teams-of-one). A team of one thread runs the region's body once on
 // the calling thread, which is what this does without the team: OpenMP's orphaned constructs
 // inside (loops, barriers, critical sections) act as in a team of one, so results are the same
-// bit for bit. Every other team goes to libgomp.
+// bit for bit. One difference: omp_get_level() inside reads 0, not 1; FLANN does not ask it.
+// Every other team goes to libgomp.
 //
 // The definition takes effect because the executables export it (granary_registration's link
 // options) and the dynamic linker then binds PCL's calls to it before libgomp's.

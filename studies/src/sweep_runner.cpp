@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
-#include <iostream>
 
 #include "granary/core/config_error.hpp"
 #include "granary/core/progress.hpp"
