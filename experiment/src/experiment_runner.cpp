@@ -180,6 +180,9 @@ registration::StarResult register_sensors(const ExperimentConfig& config, const 
   registration::PipelineSettings pipeline = config.pipeline;
   pipeline.registration.convergence.prior_rotation_sigma_rad = config.initial_error.rotation_sigma_rad;
   pipeline.registration.convergence.prior_translation_sigma_m = config.initial_error.translation_sigma_m;
+  // ... and asks of the surfaces' own minimum what success asks of truth.
+  pipeline.registration.convergence.max_refine_rotation_rad = config.success.max_rotation_rad;
+  pipeline.registration.convergence.max_refine_translation_m = config.success.max_translation_m;
   return registration::register_star(clouds, pipeline, progress);
 }
 

@@ -48,6 +48,9 @@ void read_convergence(core::MapReader& r, registration::ConvergenceSettings& s) 
   s.max_prior_chi2 = r.positive("max_prior_chi2", s.max_prior_chi2);
   s.plane_inlier_distance_m = r.positive("plane_inlier_distance_m", s.plane_inlier_distance_m);
   s.min_plane_inlier_ratio = r.non_negative("min_plane_inlier_ratio", s.min_plane_inlier_ratio);
+  s.max_refine_rotation_rad =
+      core::deg_to_rad(r.positive("max_refine_rotation_deg", core::rad_to_deg(s.max_refine_rotation_rad)));
+  s.max_refine_translation_m = r.positive("max_refine_translation_m", s.max_refine_translation_m);
   core::validated(r, [&] { s.validate(); });
 }
 

@@ -186,7 +186,9 @@ nlohmann::json convergence_json(const registration::RegistrationResult& result) 
   return {{"prior_chi2", number_or_null(e.prior_chi2)},
           {"plane_inlier_ratio", number_or_null(e.plane_inlier_ratio)},
           {"plane_residual_median_m", number_or_null(e.plane_residual_median_m)},
-          {"plane_scored_points", e.plane_scored_points}};
+          {"plane_scored_points", e.plane_scored_points},
+          {"refine_rotation_deg", number_or_null(core::rad_to_deg(e.refine_rotation_rad))},
+          {"refine_translation_m", number_or_null(e.refine_translation_m)}};
 }
 
 // One registration's row of report.json: its errors against truth, its point-to-plane error

@@ -1,9 +1,8 @@
 // The truth-free converged flag as a classifier of success against truth, in the paper's regime
 // (initial error 5 deg / 0.2 m per axis, the paper's four methods) on held-back seeds 200-209,
 // which no study and no other test uses; the flag's settings were chosen on seeds >= 1000
-// (docs/metrics.md#convergence-verdict). Issue 16 asks for precision >= 90 % and recall >= 80 %;
-// the flag reached that on its tuning seeds but not on the held-back seeds 100-109 (84 % / 70 %),
-// so this test asserts the weaker bound that held on both, fixed before seeds 200-209 were run.
+// (docs/metrics.md#convergence-verdict). It asserts issue 16's precision >= 90 % and
+// recall >= 80 %.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -43,8 +42,8 @@ TEST(ConvergenceVerdictTest, MostFlaggedResultsSucceedAndMostSuccessesAreFlagged
   const double recall = static_cast<double>(both) / static_cast<double>(successes);
   std::printf("flagged %zu, successes %zu, both %zu: precision %.3f, recall %.3f\n", flagged, successes, both,
               precision, recall);
-  EXPECT_GE(precision, 0.75);
-  EXPECT_GE(recall, 0.6);
+  EXPECT_GE(precision, 0.9);
+  EXPECT_GE(recall, 0.8);
   // Both classes occur: a flag that always says yes (or no) could not pass on these seeds.
   EXPECT_LT(successes, results);
   EXPECT_LT(flagged, results);

@@ -100,6 +100,18 @@ TEST(ExperimentYamlTest, OutOfRangeNamesTheField) {
   EXPECT_NE(error_of("scene:\n  ridge_height_m: 2.0\n").find("scene.ridge_height_m"), std::string::npos);
 }
 
+TEST(ExperimentYamlTest, TheVerdictsRefinementToleranceIsReadAndChecked) {
+  const ExperimentConfig c = parse_experiment(
+      "pipeline:\n  registration:\n    convergence: {max_refine_rotation_deg: 0.3, max_refine_translation_m: 0.02}\n",
+      "a.yaml");
+  EXPECT_NEAR(c.pipeline.registration.convergence.max_refine_rotation_rad, core::deg_to_rad(0.3), 1e-15);
+  EXPECT_DOUBLE_EQ(c.pipeline.registration.convergence.max_refine_translation_m, 0.02);
+  const std::string e = error_of("pipeline:\n  registration:\n    convergence: {max_refine_translation_m: 0}\n");
+  EXPECT_NE(e.find("pipeline.registration.convergence.max_refine_translation_m: expected a positive number"),
+            std::string::npos)
+      << e;
+}
+
 TEST(ExperimentYamlTest, UnknownFieldIsRejected) {
   const std::string e = error_of("pipeline:\n  voxel_leaf: 0.2\n");
   EXPECT_NE(e.find("pipeline.voxel_leaf: is not a known field"), std::string::npos) << e;

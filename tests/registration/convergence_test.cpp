@@ -1,10 +1,12 @@
 // The truth-free verdict on constructed corrections of a synthetic room: right, far off, beyond the
-// prior, and with too little to judge.
+// prior, short of the surfaces' own minimum, on surfaces that leave a direction free, and with
+// too little to judge.
 #include "granary/registration/convergence.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "synthetic_room.hpp"
 
@@ -42,6 +44,51 @@ TEST(ConvergenceTest, TheRightCorrectionIsConverged) {
   EXPECT_GT(e.plane_inlier_ratio, 0.9);  // the rest: neighbourhoods that straddle an edge or a corner
   EXPECT_LT(e.plane_residual_median_m, 0.01);
   EXPECT_NEAR(e.prior_chi2, 0.0, 1e-9);
+  // At the truth the surfaces' own minimum is where the result is, to well within the points'
+  // 5 mm noise (planes that straddle the box's and the pillar's edges lean a little).
+  EXPECT_LT(e.refine_rotation_rad, 0.02 * M_PI / 180.0);
+  EXPECT_LT(e.refine_translation_m, 0.004);
+}
+
+TEST(ConvergenceTest, TheSurfacesOwnMinimumMeasuresAResultLeftShortOfIt) {
+  Room room;
+  ConvergenceEvidence e;
+  std::string reason;
+  // 3 cm along x: only the end walls and the pillar see it, so most points still lie on their
+  // planes; the refinement finds the 3 cm.
+  const Eigen::Isometry3d C = pose(0.0, {0.03, 0.0, 0.0});
+  EXPECT_EQ(room.verdict(C, e, reason), Verdict::kConverged) << reason;
+  EXPECT_LT(e.plane_residual_median_m, room.settings.plane_inlier_distance_m);
+  EXPECT_NEAR(e.refine_translation_m, 0.03, 0.003);
+  EXPECT_LT(e.refine_rotation_rad, 0.05 * M_PI / 180.0);
+  // The same result, judged at a tolerance tighter than its 3 cm.
+  room.settings.max_refine_translation_m = 0.02;
+  EXPECT_EQ(room.verdict(C, e, reason), Verdict::kNotConverged);
+  EXPECT_EQ(reason, "the surfaces' own minimum lies beyond the tolerance");
+}
+
+TEST(ConvergenceTest, SurfacesThatLeaveADirectionFreeAreUnknown) {
+  // A floor alone holds height, roll and pitch, but not x, y or yaw: points lie on it wherever
+  // the source slides, so nothing can be said.
+  auto floor_only = [](unsigned seed, std::size_t points) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-5.0, 5.0);
+    std::normal_distribution<double> noise(0.0, 0.005);
+    auto cloud = pcl::make_shared<Cloud>();
+    for (std::size_t i = 0; i < points; ++i) {
+      cloud->push_back(Point(static_cast<float>(u(rng)), static_cast<float>(u(rng)), static_cast<float>(noise(rng))));
+    }
+    return cloud;
+  };
+  Room room;
+  room.target = floor_only(1, 20000);
+  room.source = floor_only(2, 5000);
+  ConvergenceEvidence e;
+  std::string reason;
+  EXPECT_EQ(room.verdict(pose(2.0, {0.3, -0.2, 0.0}), e, reason), Verdict::kUnknown);
+  EXPECT_EQ(reason, "the surfaces leave a direction of the pose unconstrained");
+  EXPECT_LT(e.plane_residual_median_m, room.settings.plane_inlier_distance_m);  // the surfaces agree
+  EXPECT_TRUE(std::isnan(e.refine_translation_m));
 }
 
 TEST(ConvergenceTest, ACorrectionThatLeavesSurfacesApartIsNotConverged) {
@@ -94,6 +141,9 @@ TEST(ConvergenceTest, SettingsAreValidatedByName) {
   EXPECT_THROW(s.validate(), std::invalid_argument);
   s = ConvergenceSettings{};
   s.plane_inlier_distance_m = 0.0;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = ConvergenceSettings{};
+  s.max_refine_translation_m = 0.0;
   EXPECT_THROW(s.validate(), std::invalid_argument);
 }
 

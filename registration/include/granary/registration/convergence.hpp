@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <string>
 
+#include "granary/core/units.hpp"
 #include "granary/registration/cloud.hpp"
 
 namespace granary::registration {
@@ -27,9 +28,14 @@ struct ConvergenceSettings {
   // that range noise alone leaves in the default rig, so a noisier rig needs its own.
   int plane_k = 20;
   double plane_reach_m = 0.5;
-  double plane_inlier_distance_m = 0.017;
+  double plane_inlier_distance_m = 0.019;
   double min_plane_inlier_ratio = 0.5;  // the median residual
   std::size_t min_scored_points = 50;   // fewer scored points: the verdict is unknown
+  // The refinement test: the minimum of the symmetric point-to-plane objective on those planes
+  // lies within this of the result. The default rig's success thresholds, so that the flag
+  // asks what success asks, without truth; `granary run` sets them from evaluation.success_*.
+  double max_refine_rotation_rad = core::deg_to_rad(0.5);
+  double max_refine_translation_m = 0.05;
 
   // Throws std::invalid_argument naming the field.
   void validate() const;
@@ -40,6 +46,10 @@ struct ConvergenceEvidence {
   double plane_inlier_ratio = 0.0;
   double plane_residual_median_m = 0.0;  // NaN when nothing was scored
   std::size_t plane_scored_points = 0;
+  // How far the symmetric point-to-plane minimum on the result's planes lies from the result, as
+  // a change of T_target_source; NaN when too little was scored or a direction is not held.
+  double refine_rotation_rad = 0.0;
+  double refine_translation_m = 0.0;
 };
 
 // The evidence of a correction T_target_base_source_base (both clouds in the base frame through
