@@ -69,11 +69,13 @@ std::string flags_text(const SweepSummary& s) {
   std::string out =
       "Converged flag against success (precision: successes among the flagged; recall: flagged "
       "among the successes; 95% Wilson intervals):\n";
-  for (const auto& f : s.flags) {
-    out += "  " + f.method + ": precision " + rate_text(f.precision) + " (" + std::to_string(f.precision.hits) + "/" +
+  auto line = [](const FlagAgreement& f) {
+    return "  " + f.method + ": precision " + rate_text(f.precision) + " (" + std::to_string(f.precision.hits) + "/" +
            std::to_string(f.precision.trials) + "), recall " + rate_text(f.recall) + " (" +
            std::to_string(f.recall.hits) + "/" + std::to_string(f.recall.trials) + ")\n";
-  }
+  };
+  for (const auto& f : s.flags) out += line(f);
+  if (s.flags.size() > 1) out += line(s.flags_pooled);
   return out + "\n";
 }
 
@@ -160,7 +162,14 @@ SweepSummary summarize_sweep(const std::string& dir, const SuccessCriterion& suc
     f.recall.trials += ok;
     f.recall.hits += r.converged && ok;
   }
-  for (const auto& [method, f] : flags) s.flags.push_back(f);
+  s.flags_pooled.method = "all methods";
+  for (const auto& [method, f] : flags) {
+    s.flags.push_back(f);
+    s.flags_pooled.precision.hits += f.precision.hits;
+    s.flags_pooled.precision.trials += f.precision.trials;
+    s.flags_pooled.recall.hits += f.recall.hits;
+    s.flags_pooled.recall.trials += f.recall.trials;
+  }
   const auto floors = point_to_plane_floors(store);
   for (const auto& [key, a] : acc) {
     CellSummary c;

@@ -121,6 +121,36 @@ TEST(SweepSummaryTest, TheConvergedFlagIsScoredAgainstSuccess) {
       << summary_table(s);
 }
 
+TEST(SweepSummaryTest, TheConvergedFlagIsAlsoScoredOverAllMethods) {
+  ScratchDir scratch;
+  {
+    ResultsStore store(scratch.store(), StoreAccess::kReadWrite);
+    store.set_meta("name", "two methods");
+    store.set_meta("trials_total", "3");
+    store.set_meta("swept_fields", "[]");
+    // gicp: flagged twice, both successes, no other success; ndt: flagged twice, one a 2 deg
+    // failure, and one unflagged success.
+    store.add_trial(ok_trial(0, 1, "{}"), report_of({{"front", "gicp", true, 0.1, 0.01, 0.001, 10.0},
+                                                     {"front", "ndt", true, 2.0, 0.10, 0.001, 10.0}}));
+    store.add_trial(ok_trial(0, 2, "{}"), report_of({{"front", "gicp", true, 0.2, 0.01, 0.001, 10.0},
+                                                     {"front", "ndt", false, 0.2, 0.02, 0.001, 10.0}}));
+    store.add_trial(ok_trial(0, 3, "{}"), report_of({{"front", "gicp", false, 3.0, 0.30, 0.001, 10.0},
+                                                     {"front", "ndt", true, 0.1, 0.01, 0.001, 10.0}}));
+  }
+  const SweepSummary s = summarize_sweep(scratch.dir());
+  ASSERT_EQ(s.flags.size(), 2u);
+  EXPECT_EQ(s.flags_pooled.method, "all methods");
+  EXPECT_EQ(s.flags_pooled.precision.hits, 3u);
+  EXPECT_EQ(s.flags_pooled.precision.trials, 4u);
+  EXPECT_EQ(s.flags_pooled.recall.hits, 3u);
+  EXPECT_EQ(s.flags_pooled.recall.trials, 4u);
+  const std::string table = summary_table(s);
+  EXPECT_NE(table.find("gicp: precision 100% [34-100%] (2/2), recall 100% [34-100%] (2/2)"), std::string::npos) << table;
+  EXPECT_NE(table.find("ndt: precision 50% [9-91%] (1/2), recall 50% [9-91%] (1/2)"), std::string::npos) << table;
+  EXPECT_NE(table.find("all methods: precision 75% [30-95%] (3/4), recall 75% [30-95%] (3/4)"), std::string::npos)
+      << table;
+}
+
 TEST(SweepSummaryTest, TheSuccessCriterionIsTheCallers) {
   ScratchDir scratch;
   {

@@ -67,6 +67,7 @@ struct SweepSummary {
   std::vector<std::string> evaluation;  // the metrics the trials computed; empty for an older store
   std::vector<CellSummary> rows;
   std::vector<FlagAgreement> flags;  // per method
+  FlagAgreement flags_pooled;        // all methods together ("all methods")
   bool partial() const { return trials_finished < trials_total; }
 };
 
