@@ -8,6 +8,7 @@
 #include "granary/core/number_text.hpp"
 #include "granary/core/pose.hpp"
 #include "granary/experiment/report.hpp"
+#include "granary/experiment/rig_errors.hpp"
 #include "granary/experiment/top_view.hpp"
 
 namespace granary::experiment {
@@ -263,6 +264,27 @@ void top_views_section(std::ostringstream& out, const ExperimentOutcome& o) {
       << "| ![before](top_view_before.png) | ![after](top_view_after.png) |\n";
 }
 
+// Every sensor against truth in the reference's frame, composed along the tree: the errors a
+// chain of registrations adds up to (the truth table has each pair's own).
+void rig_section(std::ostringstream& out, const ExperimentOutcome& o) {
+  const std::string& reference = o.star.reference.sensor;
+  out << "\n## The rig against truth, in the reference's frame\n\n"
+      << "The error of each estimated T_" << reference
+      << "_sensor, composed along the tree over the registrations counted (report.json's rig_errors has every "
+         "frame).\n\n"
+      << "| Method | Sensor | Registrations | Success | Rotation (deg) | Translation (m) |\n"
+      << "|---|---|---|---|---|---|\n";
+  for (const auto& e : rig_errors(o)) {
+    if (e.frame != reference) continue;
+    std::string name = e.method;
+    for (auto m : o.config.pipeline.methods) {
+      if (registration::to_string(m) == e.method) name = registration::display_name(m);
+    }
+    out << "| " << name << " | " << e.sensor << " | " << e.pairs << " | " << (e.success ? "yes" : "no") << " | "
+        << num(e.error.rotation_deg(), 4) << " | " << num(e.error.translation_m, 4) << " |\n";
+  }
+}
+
 }  // namespace
 
 std::string report_markdown(const ExperimentOutcome& o) {
@@ -271,6 +293,7 @@ std::string report_markdown(const ExperimentOutcome& o) {
   point_to_plane_section(out, o);
   planar_consistency_section(out, o);
   truth_section(out, o);
+  rig_section(out, o);
   fixed_point_section(out, o);
   bound_section(out, o);
   bound_ratio_section(out, o);

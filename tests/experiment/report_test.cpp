@@ -45,6 +45,10 @@ void check_markdown(const fs::path& dir) {
   EXPECT_NE(md.find("sparse-sparse (rear -> top): One-way (m, the paper's)"), std::string::npos);
   EXPECT_NE(md.find("The metric's floor"), std::string::npos);
   EXPECT_NE(md.find("| Pair | Method | Success | Converged |"), std::string::npos);
+  // The rig in the reference's frame: each source one registration away from top.
+  EXPECT_NE(md.find("## The rig against truth, in the reference's frame"), std::string::npos);
+  EXPECT_NE(md.find("| GICP | front | 1 | "), std::string::npos) << md;
+  EXPECT_NE(md.find("| NDT | rear | 1 | "), std::string::npos) << md;
   // The second table: walls and grain for both pairs.
   EXPECT_NE(md.find("| sparse-dense: front -> top | Plane 1 (Wall) |"), std::string::npos) << md;
   EXPECT_NE(md.find("(Grain)"), std::string::npos);
