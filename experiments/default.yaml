@@ -71,8 +71,11 @@ pipeline:                      # defaults: the paper's parameter table
     ndt_step_size_m: 0.1
     min_inlier_ratio: 0.3              # a result with fewer inliers is reported not converged
     native:                            # gicp_native and p2plane_native only (docs/registration.md)
-      covariance_k: 50                 # gicp_native's own covariance k: 30 rings' neighbourhoods drift
-                                       # 4x more from the truth (tuning seeds 1000 and up)
+      covariance_k: 50                 # gicp_native's own covariance k, grown until a neighbourhood
+      neighbourhood: spanning          # spans 5 cm across (more than one ring's range noise), with
+      covariance_min_span_m: 0.05      # a Cauchy kernel: chosen on tuning seeds 1000-1009 for the
+      kernel: cauchy                   # smallest drift from the truth (docs/registration.md)
+      kernel_width: 1.0
 
 evaluation:
   plane_k: 30                  # neighbours of the local plane of the point-to-plane error (paper)

@@ -58,6 +58,7 @@ granary_test_binary(registration_tests granary_registration
   registration/method_test.cpp
   registration/convergence_test.cpp
   registration/native_engine_test.cpp
+  registration/point_covariances_test.cpp
   registration/pipeline_test.cpp
   registration/topology_test.cpp
   registration/openmp_single_thread_test.cpp)
@@ -80,6 +81,7 @@ granary_test_binary(experiment_tests granary_experiment
   experiment/overlap_test.cpp
   experiment/evaluation_set_test.cpp
   experiment/native_gicp_test.cpp
+  experiment/native_drift_test.cpp
   experiment/accuracy_bound_monte_carlo_test.cpp
   experiment/fixed_point_test.cpp
   experiment/rig_errors_test.cpp

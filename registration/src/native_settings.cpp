@@ -23,6 +23,8 @@ std::string to_string(CovarianceNeighbourhood neighbourhood) {
       return "k";
     case CovarianceNeighbourhood::kRadius:
       return "radius";
+    case CovarianceNeighbourhood::kSpanning:
+      return "spanning";
   }
   return "unknown";
 }
@@ -33,6 +35,9 @@ void NativeSettings::validate() const {
   };
   require(kernel_width > 0 && std::isfinite(kernel_width), "kernel_width", "a positive width");
   require(covariance_radius_m > 0 && std::isfinite(covariance_radius_m), "covariance_radius_m", "a positive radius");
+  require(covariance_min_span_m > 0 && std::isfinite(covariance_min_span_m), "covariance_min_span_m",
+          "a positive width");
+  require(covariance_max_k >= 3, "covariance_max_k", "at least 3 neighbours");
   require(plane_epsilon > 0 && plane_epsilon <= 1, "plane_epsilon", "a number in (0, 1]");
   require(covariance_k == 0 || covariance_k >= 3, "covariance_k", "0 (gicp_covariance_k) or at least 3");
   require(max_normal_ambiguity > 0 && max_normal_ambiguity <= 1, "max_normal_ambiguity", "a ratio in (0, 1]");

@@ -4,18 +4,50 @@
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 
 namespace granary::registration {
 namespace {
 
-std::vector<std::size_t> neighbourhood(const Points& points, const KdTree& tree, std::size_t i, int k,
-                                       const NativeSettings& settings) {
+struct Moments {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+};
+
+Moments moments_of(const Points& points, const std::vector<std::size_t>& near) {
+  Moments m;
+  for (std::size_t j : near) m.mean += points[j];
+  m.mean /= static_cast<double>(near.size());
+  for (std::size_t j : near) m.covariance += (points[j] - m.mean) * (points[j] - m.mean).transpose();
+  return m;  // the scatter: n times the covariance
+}
+
+// The neighbourhood's scatter matrix (its scale does not matter: the plane is rebuilt from the
+// eigenvectors alone).
+Eigen::Matrix3d neighbourhood_covariance(const Points& points, const KdTree& tree, std::size_t i, int k,
+                                         const NativeSettings& settings, std::size_t& count) {
   std::vector<std::size_t> near = tree.nearest_k(points[i], static_cast<std::size_t>(k));
   if (settings.neighbourhood == CovarianceNeighbourhood::kRadius) {
     std::vector<std::size_t> ball = tree.within(points[i], settings.covariance_radius_m);
     if (ball.size() > near.size()) near = std::move(ball);
   }
-  return near;
+  count = near.size();
+  if (near.size() < 3) return Eigen::Matrix3d::Identity();
+  Moments m = moments_of(points, near);
+  if (settings.neighbourhood != CovarianceNeighbourhood::kSpanning) return m.covariance;
+  const double min_span_sq = settings.covariance_min_span_m * settings.covariance_min_span_m;
+  for (int grown = 2 * k; grown <= 2 * settings.covariance_max_k; grown *= 2) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(m.covariance, Eigen::EigenvaluesOnly);
+    if (eigen.eigenvalues()[1] >= min_span_sq * static_cast<double>(near.size())) break;
+    const std::size_t want = static_cast<std::size_t>(std::min(grown, settings.covariance_max_k));
+    if (want <= near.size()) break;
+    near = tree.nearest_k(points[i], want);
+    if (near.size() <= count) break;  // the cloud has no more points
+    count = near.size();
+    m = moments_of(points, near);
+  }
+  return m.covariance;
 }
 
 }  // namespace
@@ -26,13 +58,9 @@ SurfaceModel estimate_surfaces(const Points& points, const KdTree& tree, int k, 
   model.normals.assign(points.size(), Eigen::Vector3d::Zero());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 64), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      const std::vector<std::size_t> near = neighbourhood(points, tree, i, k, settings);
-      if (near.size() < 3) continue;
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (std::size_t j : near) mean += points[j];
-      mean /= static_cast<double>(near.size());
-      Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-      for (std::size_t j : near) covariance += (points[j] - mean) * (points[j] - mean).transpose();
+      std::size_t count = 0;
+      const Eigen::Matrix3d covariance = neighbourhood_covariance(points, tree, i, k, settings, count);
+      if (count < 3) continue;
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
       eigen.computeDirect(covariance);
       const Eigen::Vector3d lambda = eigen.eigenvalues();                   // ascending

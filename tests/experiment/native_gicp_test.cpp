@@ -18,7 +18,8 @@ using registration::Method;
 
 const ExperimentOutcome& outcome() {
   static const ExperimentOutcome o = [] {
-    ExperimentConfig c = default_experiment();
+    // The built-in experiments/default.yaml: both methods with the settings `granary run` uses.
+    ExperimentConfig c = parse_experiment(default_experiment_yaml(), "<built-in default>");
     c.pipeline.methods = {Method::kGicp};
     c.primary_method = Method::kGicp;
     return run_experiment(c);

@@ -14,8 +14,12 @@ std::string to_string(RobustKernel kernel);  // "none", "huber", "cauchy"
 enum class CovarianceNeighbourhood {
   kNearestK,  // the k nearest points (k = gicp_covariance_k, or normal_k for normals)
   kRadius,    // every point within covariance_radius_m, at least the k nearest
+  // The k nearest, doubled until the neighbourhood is at least covariance_min_span_m wide across
+  // its longest direction (sqrt of the middle eigenvalue), up to covariance_max_k: one ring's
+  // points are as wide across as the range noise, two rings' as the ring spacing.
+  kSpanning,
 };
-std::string to_string(CovarianceNeighbourhood neighbourhood);  // "k", "radius"
+std::string to_string(CovarianceNeighbourhood neighbourhood);  // "k", "radius", "spanning"
 
 struct NativeSettings {
   RobustKernel kernel = RobustKernel::kNone;
@@ -24,6 +28,8 @@ struct NativeSettings {
   double kernel_width = 1.0;
   CovarianceNeighbourhood neighbourhood = CovarianceNeighbourhood::kNearestK;
   double covariance_radius_m = 0.5;
+  double covariance_min_span_m = 0.05;  // kSpanning
+  int covariance_max_k = 400;           // kSpanning
   // gicp_native's own k (0: gicp_covariance_k, shared with PCL's GICP, whose numbers stay the paper's).
   int covariance_k = 0;
   // A neighbourhood whose smallest covariance eigenvalue is above this share of the middle one
