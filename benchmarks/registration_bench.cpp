@@ -85,12 +85,20 @@ const std::map<std::string, BenchPair>& bench_pairs() {
   return pairs;
 }
 
+// The registration settings of the built-in experiments/default.yaml, what `granary run` uses:
+// PCL's methods with the paper's, gicp_native with its own neighbourhood and kernel.
+const registration::RegistrationSettings& default_settings() {
+  static const registration::RegistrationSettings s =
+      experiment::parse_experiment(experiment::default_experiment_yaml(), "<built-in default>").pipeline.registration;
+  return s;
+}
+
 // state.range(0): the thread count TBB may use.
 void BM_Register(benchmark::State& state, Method method, const std::string& name) {
   const BenchPair& pair = bench_pairs().at(name);
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
                                     static_cast<std::size_t>(state.range(0)));
-  const registration::RegistrationSettings settings;
+  const registration::RegistrationSettings& settings = default_settings();
   registration::RegistrationResult r;
   for (auto _ : state) {
     r = registration::register_pair(method, *pair.source, *pair.target, pair.T_target_source_init, settings);
