@@ -36,7 +36,7 @@ void read_native(core::MapReader& r, registration::NativeSettings& s) {
     r.fail("neighbourhood", "expected k, radius or spanning, got '" + neighbourhood + "'");
   s.covariance_radius_m = r.positive("covariance_radius_m", s.covariance_radius_m, 10.0);
   s.covariance_min_span_m = r.positive("covariance_min_span_m", s.covariance_min_span_m, 10.0);
-  s.covariance_max_k = r.integer("covariance_max_k", s.covariance_max_k, 3, 10000);
+  s.covariance_max_k = r.integer("covariance_max_k", s.covariance_max_k, 3, 1000);
   s.plane_epsilon = r.positive("plane_epsilon", s.plane_epsilon);
   s.covariance_k = r.integer("covariance_k", s.covariance_k, 0, 1000);
   s.max_normal_ambiguity = r.positive("max_normal_ambiguity", s.max_normal_ambiguity);

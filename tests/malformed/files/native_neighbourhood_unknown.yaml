@@ -1,0 +1,1 @@
+pipeline: {registration: {native: {neighbourhood: rings}}}

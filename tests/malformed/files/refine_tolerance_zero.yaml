@@ -1,0 +1,1 @@
+pipeline: {registration: {convergence: {max_refine_rotation_deg: 0}}}
