@@ -3,7 +3,6 @@
 // terminal line, a test's record) is the caller's choice.
 #pragma once
 
-#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <functional>
@@ -31,7 +30,7 @@ class StageProgress {
   std::mutex mutex_;
 };
 
-// "[#####     ] 3/12 registrations, 1.5/s, ETA 6 s": one stage's line of a terminal display.
+// "[#####     ] 3/12 registrations, 1.50/s, ETA 6 s": one stage's line of a terminal display.
 std::string progress_line(const std::string& stage, std::size_t done, std::size_t total, double elapsed_s);
 
 // A ProgressFn that keeps one line of stderr up to date, when stderr is a terminal and `enabled`
