@@ -39,6 +39,7 @@ struct Problem {
   const Points& target;
   const RegistrationSettings& settings;
   bool reciprocal = false;
+  RobustKernel kernel = RobustKernel::kNone;  // the stage's: none first, then the settings' (align_native)
   KdTree target_tree;
   std::unique_ptr<KdTree> source_tree;
   SurfaceModel source_surfaces;
@@ -60,9 +61,8 @@ struct Linear {
 };
 
 // rho(e) and rho'(e) of a squared error e (Huber and Cauchy on sqrt(e), width k).
-double robust_cost(const NativeSettings& s, double e) {
-  const double k = s.kernel_width;
-  switch (s.kernel) {
+double robust_cost(RobustKernel kernel, double k, double e) {
+  switch (kernel) {
     case RobustKernel::kHuber:
       return e <= k * k ? e : 2.0 * k * std::sqrt(e) - k * k;
     case RobustKernel::kCauchy:
@@ -73,9 +73,8 @@ double robust_cost(const NativeSettings& s, double e) {
   return e;
 }
 
-double robust_weight(const NativeSettings& s, double e) {
-  const double k = s.kernel_width;
-  switch (s.kernel) {
+double robust_weight(RobustKernel kernel, double k, double e) {
+  switch (kernel) {
     case RobustKernel::kHuber:
       return e <= k * k ? 1.0 : k / std::sqrt(e);
     case RobustKernel::kCauchy:
@@ -122,11 +121,11 @@ Linear linearize(const Problem& pb, const Eigen::Isometry3d& T, const std::vecto
     const Eigen::Vector3d r = point_residual(T, pb.source[i], pb.target[c.target]);
     const Eigen::Matrix<double, 3, 6> J = point_jacobian(T, pb.source[i]);
     const double e = r.dot(c.information * r);
-    const double w = robust_weight(pb.settings.native, e);
+    const double w = robust_weight(pb.kernel, pb.settings.native.kernel_width, e);
     const Eigen::Matrix<double, 6, 3> JtM = J.transpose() * c.information;
     sum.H += w * JtM * J;
     sum.b += w * JtM * r;
-    sum.cost += robust_cost(pb.settings.native, e);
+    sum.cost += robust_cost(pb.kernel, pb.settings.native.kernel_width, e);
     ++sum.count;
   });
 }
@@ -136,7 +135,7 @@ double cost_at(const Problem& pb, const Eigen::Isometry3d& T, const std::vector<
     const Correspondence& c = corr[i];
     if (c.target == kNoMatch) return;
     const Eigen::Vector3d r = point_residual(T, pb.source[i], pb.target[c.target]);
-    sum += robust_cost(pb.settings.native, r.dot(c.information * r));
+    sum += robust_cost(pb.kernel, pb.settings.native.kernel_width, r.dot(c.information * r));
   });
 }
 
@@ -168,23 +167,26 @@ Points to_points(const Cloud& cloud) {
   return points;
 }
 
-NativeOutput align_native(NativeObjective objective, const Points& source, const Points& target,
-                          const Eigen::Isometry3d& T_target_source_init, const RegistrationSettings& settings) {
-  const Problem pb(objective, source, target, settings);
-  NativeOutput out;
-  Eigen::Isometry3d T = T_target_source_init;
+namespace {
+
+// Levenberg-Marquardt from T until the update is small, no step lowers the cost, or the
+// iterations run out; returns the iterations used.
+int minimise(const Problem& pb, const RegistrationSettings& settings, int max_iterations, Eigen::Isometry3d& T,
+             bool& stopped_on_update) {
   double lambda = 1e-6;  // Levenberg-Marquardt damping, adapted per step
-  for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
+  int iterations = 0;
+  stopped_on_update = false;
+  for (int iteration = 0; iteration < max_iterations; ++iteration) {
     const Step step = linearize_here(pb, T);
     const Linear& lin = step.lin;
-    out.iterations = iteration + 1;
+    iterations = iteration + 1;
     bool descended = false;
     for (int attempt = 0; attempt < 10 && !descended; ++attempt) {
       const Vector6d delta = (lin.H + lambda * Matrix6d::Identity()).ldlt().solve(-lin.b);
       const Eigen::Isometry3d T_next = T * se3_exp(delta);
       if (small(delta, settings.native)) {
         T = T_next;
-        out.stopped_on_update = true;
+        stopped_on_update = true;
         break;
       }
       if (cost_at(pb, T_next, step.corr) <= lin.cost) {
@@ -197,6 +199,26 @@ NativeOutput align_native(NativeObjective objective, const Points& source, const
     }
     if (!descended) break;  // converged on the update, or no step lowers the cost
   }
+  return iterations;
+}
+
+}  // namespace
+
+NativeOutput align_native(NativeObjective objective, const Points& source, const Points& target,
+                          const Eigen::Isometry3d& T_target_source_init, const RegistrationSettings& settings) {
+  Problem pb(objective, source, target, settings);
+  NativeOutput out;
+  Eigen::Isometry3d T = T_target_source_init;
+  // A kernel narrows the basin: far from the solution it discounts the very correspondences
+  // that pull the estimate in. So the first stage runs without it, and the kernel's stage
+  // starts where that one stopped, to settle into the kernel's own minimum.
+  bool stopped_on_update = false;
+  out.iterations = minimise(pb, settings, settings.max_iterations, T, stopped_on_update);
+  if (settings.native.kernel != RobustKernel::kNone && out.iterations < settings.max_iterations) {
+    pb.kernel = settings.native.kernel;
+    out.iterations += minimise(pb, settings, settings.max_iterations - out.iterations, T, stopped_on_update);
+  }
+  out.stopped_on_update = stopped_on_update;
   const Linear at_solution = linearize_here(pb, T).lin;
   out.T_target_source = T;
   out.hessian = at_solution.H;

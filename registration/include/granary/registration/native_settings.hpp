@@ -22,6 +22,8 @@ enum class CovarianceNeighbourhood {
 std::string to_string(CovarianceNeighbourhood neighbourhood);  // "k", "radius", "spanning"
 
 struct NativeSettings {
+  // A kernel weighs a second stage only, started where an unweighted first stage stopped: far
+  // from the solution it would discount the correspondences that pull the estimate in.
   RobustKernel kernel = RobustKernel::kNone;
   // Where the kernel starts to down-weight: a Mahalanobis distance for GICP (unitless, since
   // the regularised covariances have unit in-plane eigenvalues), metres for point-to-plane.
