@@ -82,6 +82,27 @@ std::string scene_directory(const std::string& source) {
   return std::filesystem::path(source).parent_path().string();
 }
 
+// granary run judges each correction against the initial error it draws and asks of it what
+// success asks (experiment_runner.cpp): a prior or a tolerance written into an experiment would
+// be replaced without a word, so it is refused. `granary register`'s pipeline file keeps them.
+void refuse_run_owned_convergence(const YAML::Node& root, const std::string& source) {
+  // A missing key is an invalid node, which only its bool may be asked.
+  if (!root.IsMap()) return;
+  const YAML::Node pipeline = root["pipeline"];
+  if (!pipeline || !pipeline.IsMap()) return;
+  const YAML::Node registration = pipeline["registration"];
+  if (!registration || !registration.IsMap()) return;
+  const YAML::Node convergence = registration["convergence"];
+  if (!convergence || !convergence.IsMap()) return;
+  const core::MapReader r(source, convergence, "pipeline.registration.convergence");
+  for (const char* key : {"prior_rotation_sigma_deg", "prior_translation_sigma_m"}) {
+    if (r.has(key)) r.fail(key, "expected no value in an experiment: granary run sets it from initial_error");
+  }
+  for (const char* key : {"max_refine_rotation_deg", "max_refine_translation_m"}) {
+    if (r.has(key)) r.fail(key, "expected no value in an experiment: granary run sets it from evaluation.success_*");
+  }
+}
+
 ExperimentConfig parse_document(const YAML::Node& root, const std::string& source) {
   ExperimentConfig c = default_experiment();
   c.source = source;
@@ -134,6 +155,7 @@ ExperimentConfig parse_document(const YAML::Node& root, const std::string& sourc
   for (const auto& mount : c.rig.sensors) sensor_names.push_back(mount.name);
   detail::check_pipeline_sensors(pipeline, c.pipeline, sensor_names);
   pipeline.reject_unknown();
+  refuse_run_owned_convergence(root, source);
 
   core::MapReader evaluation = core::child_map(top, "evaluation");
   c.point_to_plane.k = evaluation.integer("plane_k", c.point_to_plane.k, 3, 1000);

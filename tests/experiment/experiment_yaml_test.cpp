@@ -6,6 +6,7 @@
 #include "granary/core/config_error.hpp"
 #include "granary/core/pose.hpp"
 #include "granary/experiment/experiment.hpp"
+#include "granary/experiment/pipeline_config.hpp"
 
 namespace granary::experiment {
 namespace {
@@ -100,16 +101,36 @@ TEST(ExperimentYamlTest, OutOfRangeNamesTheField) {
   EXPECT_NE(error_of("scene:\n  ridge_height_m: 2.0\n").find("scene.ridge_height_m"), std::string::npos);
 }
 
-TEST(ExperimentYamlTest, TheVerdictsRefinementToleranceIsReadAndChecked) {
-  const ExperimentConfig c = parse_experiment(
-      "pipeline:\n  registration:\n    convergence: {max_refine_rotation_deg: 0.3, max_refine_translation_m: 0.02}\n",
-      "a.yaml");
-  EXPECT_NEAR(c.pipeline.registration.convergence.max_refine_rotation_rad, core::deg_to_rad(0.3), 1e-15);
-  EXPECT_DOUBLE_EQ(c.pipeline.registration.convergence.max_refine_translation_m, 0.02);
-  const std::string e = error_of("pipeline:\n  registration:\n    convergence: {max_refine_translation_m: 0}\n");
+TEST(ExperimentYamlTest, TheVerdictsPriorAndToleranceAreTheRunsNotTheExperiments) {
+  // granary run sets them from initial_error and evaluation.success_*: written here they are
+  // refused, not silently replaced.
+  std::string e = error_of("pipeline:\n  registration:\n    convergence: {max_refine_rotation_deg: 0.3}\n");
+  EXPECT_NE(e.find("pipeline.registration.convergence.max_refine_rotation_deg: expected no value in an "
+                   "experiment: granary run sets it from evaluation.success_*"),
+            std::string::npos)
+      << e;
+  e = error_of("pipeline:\n  registration:\n    convergence: {prior_rotation_sigma_deg: 2}\n");
+  EXPECT_NE(e.find("convergence.prior_rotation_sigma_deg: expected no value in an experiment: granary run sets it "
+                   "from initial_error"),
+            std::string::npos)
+      << e;
+  // Still checked as values first, as in a pipeline file.
+  e = error_of("pipeline:\n  registration:\n    convergence: {max_refine_translation_m: 0}\n");
   EXPECT_NE(e.find("pipeline.registration.convergence.max_refine_translation_m: expected a positive number"),
             std::string::npos)
       << e;
+  // A pipeline file for granary register, which has no truth to take them from, sets them.
+  const PipelineConfig p = parse_pipeline_config(
+      "registration:\n  convergence: {max_refine_rotation_deg: 0.3, max_refine_translation_m: 0.02, "
+      "prior_rotation_sigma_deg: 2}\n",
+      "p.yaml");
+  EXPECT_NEAR(p.settings.registration.convergence.max_refine_rotation_rad, core::deg_to_rad(0.3), 1e-15);
+  EXPECT_DOUBLE_EQ(p.settings.registration.convergence.max_refine_translation_m, 0.02);
+  EXPECT_NEAR(p.settings.registration.convergence.prior_rotation_sigma_rad, core::deg_to_rad(2.0), 1e-15);
+  // The rest of the verdict's settings stay the experiment's.
+  const ExperimentConfig c =
+      parse_experiment("pipeline:\n  registration:\n    convergence: {plane_inlier_distance_m: 0.025}\n", "a.yaml");
+  EXPECT_DOUBLE_EQ(c.pipeline.registration.convergence.plane_inlier_distance_m, 0.025);
 }
 
 TEST(ExperimentYamlTest, UnknownFieldIsRejected) {

@@ -133,6 +133,7 @@ exp("normal_k_huge.yaml", "pipeline: {registration: {normal_k: 1000000000}}\n", 
 exp("native_k_huge.yaml", "pipeline: {registration: {native: {covariance_k: 100000000}}}\n", "covariance_k")
 exp("native_max_k_huge.yaml", "pipeline: {registration: {native: {neighbourhood: spanning, covariance_max_k: 100000000}}}\n", "covariance_max_k")
 exp("native_neighbourhood_unknown.yaml", "pipeline: {registration: {native: {neighbourhood: rings}}}\n", "neighbourhood")
+exp("prior_in_experiment.yaml", "pipeline: {registration: {convergence: {prior_rotation_sigma_deg: 2}}}\n", "prior_rotation_sigma_deg")
 exp("refine_tolerance_zero.yaml", "pipeline: {registration: {convergence: {max_refine_rotation_deg: 0}}}\n", "max_refine_rotation_deg")
 exp("azimuth_bin_tiny.yaml", "pipeline: {overlap: {azimuth_bin_deg: 1.0e-9}}\n", "azimuth_bin_deg")
 exp("plane_k_huge.yaml", "evaluation: {plane_k: 1000000000}\n", "plane_k")

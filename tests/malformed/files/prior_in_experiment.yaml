@@ -1,0 +1,1 @@
+pipeline: {registration: {convergence: {prior_rotation_sigma_deg: 2}}}
