@@ -52,6 +52,7 @@ void BM_FineRegistration(benchmark::State& state) {
   state.counters["images"] = static_cast<double>(b.network.T_world_camera.size());
   state.counters["tie_points"] = static_cast<double>(b.network.tie_points.size());
   state.counters["rounds"] = result.rounds;
+  state.counters["solver_iterations"] = result.solver_iterations;
   state.counters["converged"] = result.converged;
 }
 

@@ -12,7 +12,8 @@ add_library(granary_core
   src/yaml_text.cpp
   src/atomic_file.cpp
   src/number_text.cpp
-  src/progress.cpp)
+  src/progress.cpp
+  src/so3.cpp)
 target_include_directories(granary_core PUBLIC include)
 target_include_directories(granary_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 find_package(PNG REQUIRED)

@@ -1,6 +1,7 @@
 # The imagery network and its fine registration against a reference cloud (docs/photo.md).
 add_library(granary_photo
   src/camera.cpp
+  src/collinearity_jacobian.cpp
   src/network.cpp
   src/reference_cloud.cpp
   src/triangulation.cpp

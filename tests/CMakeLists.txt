@@ -23,7 +23,8 @@ granary_test_binary(core_tests granary_core
   core/cloud_file_check_test.cpp
   core/atomic_file_test.cpp
   core/number_text_test.cpp
-  core/progress_test.cpp)
+  core/progress_test.cpp
+  core/so3_test.cpp)
 granary_test_binary(scenes_tests granary_scenes
   scenes/scene_test.cpp
   scenes/warehouse_test.cpp
@@ -47,6 +48,7 @@ granary_test_binary(sim_tests granary_sim
   sim/render_test.cpp)
 granary_test_binary(photo_tests granary_photo
   photo/camera_test.cpp
+  photo/collinearity_jacobian_test.cpp
   photo/network_test.cpp
   photo/fine_registration_test.cpp
   photo/photo_yaml_test.cpp

@@ -7,6 +7,7 @@
 #include "granary/core/random.hpp"
 #include "granary/core/units.hpp"
 #include "granary/photo/bundle_costs.hpp"
+#include "granary/photo/collinearity_jacobian.hpp"
 
 namespace granary::photo {
 
@@ -71,7 +72,7 @@ NetworkEstimate coarse_start(const Network& network, const CoarseSettings& s) {
   for (std::size_t t = 0; t < network.tie_points.size(); ++t) {
     for (const Observation& o : network.tie_points[t].observations) {
       problem.AddResidualBlock(
-          CollinearityCost::create(o.pixel, cameras.camera.width_px, cameras.camera.height_px, s.pixel_sigma_px),
+          new AnalyticCollinearityCost(o.pixel, cameras.camera.width_px, cameras.camera.height_px, s.pixel_sigma_px),
           new ceres::HuberLoss(3.0), cameras.eops[o.image].data(), cameras.iop.data(), estimate.points_m[t].data());
     }
   }

@@ -7,6 +7,7 @@
 
 #include "granary/core/units.hpp"
 #include "granary/photo/bundle_costs.hpp"
+#include "granary/photo/collinearity_jacobian.hpp"
 
 namespace granary::photo {
 namespace {
@@ -25,6 +26,7 @@ AdjustmentSize adjust(const Network& net, const std::vector<LocalPlane>& planes,
   options.num_threads = s.threads;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
+  a.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
   return a;
 }
 
@@ -88,7 +90,7 @@ AdjustmentSize add_fine_residuals(const Network& net, const std::vector<LocalPla
     if (removed[t] != Removal::kKept) continue;
     for (const Observation& o : net.tie_points[t].observations) {
       problem->AddResidualBlock(
-          CollinearityCost::create(o.pixel, cams.camera.width_px, cams.camera.height_px, s.pixel_sigma_px),
+          new AnalyticCollinearityCost(o.pixel, cams.camera.width_px, cams.camera.height_px, s.pixel_sigma_px),
           new ceres::HuberLoss(s.huber_sigmas), cams.eops[o.image].data(), cams.iop.data(), e->points_m[t].data());
       ++a.observations;
     }
@@ -145,6 +147,7 @@ FineResult fine_registration(const Network& net, const CloudPlanes& cloud, const
     }
     const std::vector<Eigen::Vector3d> before = e.points_m;
     const AdjustmentSize a = adjust(net, planes, result.removed, s, &e);
+    result.solver_iterations += a.iterations;
     int coordinates = 0;
     const auto kept_before = std::count(result.removed.begin(), result.removed.end(), Removal::kKept);
     const double sum2 = image_residuals(net, s, e, &result.removed, &coordinates);

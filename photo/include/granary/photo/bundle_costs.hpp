@@ -31,22 +31,35 @@ struct CollinearityCost {
   }
 };
 
-// Residual n . (point - centroid) / sigma, one value; block point.
-struct PointOnPlaneCost {
-  Eigen::Vector3d normal, centroid;
-  double sigma_m;
+// Residual n . (point - centroid) / sigma; block point. A second residual, always zero with a
+// zero Jacobian row, makes every row block that holds a point two rows high, as the collinearity
+// ones are: Ceres then eliminates the points with its fixed-size Schur kernel (2 x 3) instead of
+// the dynamic one. It adds nothing to the cost, the normal equations or the redundancy.
+class PointOnPlaneCost final : public ceres::SizedCostFunction<2, 3> {
+ public:
+  PointOnPlaneCost(const Eigen::Vector3d& normal, const Eigen::Vector3d& centroid, double sigma_m)
+      : normal_(normal), centroid_(centroid), sigma_m_(sigma_m) {}
 
-  template <class T>
-  bool operator()(const T* point, T* residual) const {
-    residual[0] = (T(normal.x()) * (point[0] - T(centroid.x())) + T(normal.y()) * (point[1] - T(centroid.y())) +
-                   T(normal.z()) * (point[2] - T(centroid.z()))) /
-                  T(sigma_m);
+  static ceres::CostFunction* create(const Eigen::Vector3d& normal, const Eigen::Vector3d& centroid, double sigma_m) {
+    return new PointOnPlaneCost(normal, centroid, sigma_m);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const Eigen::Map<const Eigen::Vector3d> point(parameters[0]);
+    residuals[0] = normal_.dot(point - centroid_) / sigma_m_;
+    residuals[1] = 0.0;
+    if (jacobians && jacobians[0]) {
+      for (int k = 0; k < 3; ++k) {
+        jacobians[0][k] = normal_[k] / sigma_m_;
+        jacobians[0][3 + k] = 0.0;
+      }
+    }
     return true;
   }
 
-  static ceres::CostFunction* create(const Eigen::Vector3d& normal, const Eigen::Vector3d& centroid, double sigma_m) {
-    return new ceres::AutoDiffCostFunction<PointOnPlaneCost, 1, 3>(new PointOnPlaneCost{normal, centroid, sigma_m});
-  }
+ private:
+  Eigen::Vector3d normal_, centroid_;
+  double sigma_m_;
 };
 
 // A weighted observation of an exterior orientation (a GNSS fix, a GCP resection): residuals the

@@ -36,6 +36,7 @@ struct FineResult {
   std::vector<Removal> removed;  // per tie point
   std::vector<LocalPlane> planes;  // per tie point, of the last round (invalid: no plane equation)
   int rounds = 0;
+  int solver_iterations = 0;  // summed over the rounds' bundle adjustments
   bool converged = false;
   std::string reason;
   int planes_used = 0;
@@ -56,6 +57,7 @@ struct AdjustmentSize {
   int observations = 0;  // image points (two equations each)
   int planes = 0;
   int unknowns = 0;
+  int iterations = 0;  // of the solver, when it ran
 };
 
 // Step 4's observation equations into PROBLEM: collinearity of every kept tie point's image

@@ -4,13 +4,14 @@
 
 #include <Eigen/Geometry>
 
+#include "granary/core/so3.hpp"
+
 namespace granary::registration {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
-// The cross-product matrix: hat(w) * x == w.cross(x).
-Eigen::Matrix3d hat(const Eigen::Vector3d& w);
+using core::hat;  // the cross-product matrix
 
 // exp of a rotation vector (radians).
 Eigen::Matrix3d so3_exp(const Eigen::Vector3d& omega_rad);
