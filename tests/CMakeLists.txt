@@ -84,6 +84,7 @@ granary_test_binary(experiment_tests granary_experiment
   experiment/evaluation_set_test.cpp
   experiment/native_gicp_test.cpp
   experiment/native_drift_test.cpp
+  experiment/native_cycle_test.cpp
   experiment/accuracy_bound_monte_carlo_test.cpp
   experiment/fixed_point_test.cpp
   experiment/rig_errors_test.cpp

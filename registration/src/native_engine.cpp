@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <deque>
 #include <stdexcept>
 
 #include "chunked_sum.hpp"
@@ -169,37 +170,61 @@ Points to_points(const Cloud& cloud) {
 
 namespace {
 
-// Levenberg-Marquardt from T until the update is small, no step lowers the cost, or the
-// iterations run out; returns the iterations used.
-int minimise(const Problem& pb, const RegistrationSettings& settings, int max_iterations, Eigen::Isometry3d& T,
-             bool& stopped_on_update) {
-  double lambda = 1e-6;  // Levenberg-Marquardt damping, adapted per step
+// The motion from pose A to pose B, rotation vector first, as the update's epsilons read it.
+Vector6d pose_difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  const Eigen::Isometry3d d = a.inverse() * b;
+  const Eigen::AngleAxisd turn(d.linear());
+  Vector6d v;
+  v << turn.angle() * turn.axis(), d.translation();
+  return v;
+}
+
+struct Stage {
   int iterations = 0;
-  stopped_on_update = false;
+  bool stopped_on_update = false;
+  bool stopped_on_cycle = false;
+};
+
+// Levenberg-Marquardt from T until the update is small, the iteration returns to a pose of up
+// to kCycleLength steps before, no step lowers the cost, or the iterations run out. The return
+// is a limit cycle: a few correspondences take turns among two or three sets, each set's
+// minimum leads to the next, and the update never falls below the epsilons (the cycle's size is
+// the precision the data give).
+constexpr std::size_t kCycleLength = 4;
+
+Stage minimise(const Problem& pb, const RegistrationSettings& settings, int max_iterations, Eigen::Isometry3d& T) {
+  double lambda = 1e-6;  // Levenberg-Marquardt damping, adapted per step
+  Stage stage;
+  std::deque<Eigen::Isometry3d> earlier;  // the poses before the last accepted step, newest first
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     const Step step = linearize_here(pb, T);
     const Linear& lin = step.lin;
-    iterations = iteration + 1;
+    stage.iterations = iteration + 1;
     bool descended = false;
     for (int attempt = 0; attempt < 10 && !descended; ++attempt) {
       const Vector6d delta = (lin.H + lambda * Matrix6d::Identity()).ldlt().solve(-lin.b);
       const Eigen::Isometry3d T_next = T * se3_exp(delta);
       if (small(delta, settings.native)) {
         T = T_next;
-        stopped_on_update = true;
+        stage.stopped_on_update = true;
         break;
       }
       if (cost_at(pb, T_next, step.corr) <= lin.cost) {
+        const Eigen::Isometry3d one_back = T;
         T = T_next;
         lambda = std::max(lambda / 10.0, 1e-12);
         descended = true;
+        for (const Eigen::Isometry3d& before : earlier)
+          stage.stopped_on_cycle = stage.stopped_on_cycle || small(pose_difference(before, T), settings.native);
+        earlier.push_front(one_back);
+        if (earlier.size() > kCycleLength - 1) earlier.pop_back();
       } else {
         lambda *= 10.0;
       }
     }
-    if (!descended) break;  // converged on the update, or no step lowers the cost
+    if (!descended || stage.stopped_on_cycle) break;
   }
-  return iterations;
+  return stage;
 }
 
 }  // namespace
@@ -212,13 +237,15 @@ NativeOutput align_native(NativeObjective objective, const Points& source, const
   // A kernel narrows the basin: far from the solution it discounts the very correspondences
   // that pull the estimate in. So the first stage runs without it, and the kernel's stage
   // starts where that one stopped, to settle into the kernel's own minimum.
-  bool stopped_on_update = false;
-  out.iterations = minimise(pb, settings, settings.max_iterations, T, stopped_on_update);
+  Stage stage = minimise(pb, settings, settings.max_iterations, T);
+  out.iterations = stage.iterations;
   if (settings.native.kernel != RobustKernel::kNone && out.iterations < settings.max_iterations) {
     pb.kernel = settings.native.kernel;
-    out.iterations += minimise(pb, settings, settings.max_iterations - out.iterations, T, stopped_on_update);
+    stage = minimise(pb, settings, settings.max_iterations - out.iterations, T);
+    out.iterations += stage.iterations;
   }
-  out.stopped_on_update = stopped_on_update;
+  out.stopped_on_update = stage.stopped_on_update;
+  out.stopped_on_cycle = stage.stopped_on_cycle;
   const Linear at_solution = linearize_here(pb, T).lin;
   out.T_target_source = T;
   out.hessian = at_solution.H;

@@ -20,7 +20,8 @@ struct NativeOutput {
   // found there (rotation-first tangent, right perturbation of T_target_source).
   Matrix6d hessian = Matrix6d::Zero();
   std::size_t correspondences = 0;  // at the solution
-  bool stopped_on_update = false;   // the update fell below the epsilons (else the cap or no descent)
+  bool stopped_on_update = false;   // the update fell below the epsilons
+  bool stopped_on_cycle = false;    // it returned to a pose of a few steps before (else: the cap or no descent)
 };
 
 Points to_points(const Cloud& cloud);
