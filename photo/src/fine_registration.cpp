@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "granary/core/units.hpp"
 #include "granary/photo/bundle_costs.hpp"
@@ -117,6 +118,17 @@ bool tie_plane_normal(const CameraSet& cameras, const TiePoint& tie, const Eigen
   return true;
 }
 
+std::vector<bool> planes_in_use(const std::vector<LocalPlane>& planes, const std::vector<Removal>& removed) {
+  std::vector<bool> used(planes.size());
+  for (std::size_t t = 0; t < planes.size(); ++t) used[t] = removed[t] == Removal::kKept && planes[t].valid;
+  return used;
+}
+
+bool planes_alternate(const std::vector<bool>& two_back, const std::vector<bool>& one_back,
+                      const std::vector<bool>& now) {
+  return !two_back.empty() && now == two_back && now != one_back;
+}
+
 FineResult fine_registration(const Network& net, const CloudPlanes& cloud, const NetworkEstimate& start,
                              const FineSettings& s) {
   FineResult result;
@@ -124,9 +136,22 @@ FineResult fine_registration(const Network& net, const CloudPlanes& cloud, const
   result.removed.assign(net.tie_points.size(), Removal::kKept);
   NetworkEstimate& e = result.estimate;
   std::vector<bool> failed(net.tie_points.size(), false);
+  std::vector<bool> used_two_back, used_one_back;  // the planes the last two rounds used
+  std::vector<LocalPlane> planes_adjusted;         // the last adjustment's planes
+  std::vector<bool> failed_adjusted;               // and its normal-test failures
   for (result.rounds = 0; result.rounds < s.max_rounds; ++result.rounds) {
     result.planes = cloud_planes_of(net, cloud, e, s, result.removed, &failed);
     const std::vector<LocalPlane>& planes = result.planes;
+    const std::vector<bool> used = planes_in_use(planes, result.removed);
+    if (planes_alternate(used_two_back, used_one_back, used)) {
+      // The estimate is the last adjustment's: report its planes and its normal-test failures.
+      result.planes = std::move(planes_adjusted);
+      failed = std::move(failed_adjusted);
+      result.reason = "the cloud planes alternate between two sets, round after round";
+      break;
+    }
+    used_two_back = std::move(used_one_back);
+    used_one_back = used;
     double distance_sum = 0.0;
     int valid = 0;
     for (std::size_t t = 0; t < planes.size(); ++t) {
@@ -145,6 +170,8 @@ FineResult fine_registration(const Network& net, const CloudPlanes& cloud, const
       result.reason = "mean tie-point-to-plane distance below the limit";
       break;
     }
+    planes_adjusted = planes;
+    failed_adjusted = failed;
     const std::vector<Eigen::Vector3d> before = e.points_m;
     const AdjustmentSize a = adjust(net, planes, result.removed, s, &e);
     result.solver_iterations += a.iterations;
@@ -166,7 +193,7 @@ FineResult fine_registration(const Network& net, const CloudPlanes& cloud, const
       break;
     }
   }
-  if (!result.converged) result.reason = "round limit reached";
+  if (!result.converged && result.reason.empty()) result.reason = "round limit reached";
   for (std::size_t t = 0; t < failed.size(); ++t) {
     if (failed[t] && result.removed[t] == Removal::kKept) result.removed[t] = Removal::kNormal;
   }

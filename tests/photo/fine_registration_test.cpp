@@ -73,5 +73,22 @@ TEST(FineRegistration, NormalTestRejectsATiePointOnTheWrongPlane) {
   EXPECT_EQ(std::count(fine.removed.begin(), fine.removed.end(), Removal::kNormal), 1);
 }
 
+TEST(RoundStop, PlanesThatComeAndGoInTurnAreAnAlternationAndOthersAreNot) {
+  const std::vector<bool> a{true, true, false, true}, b{true, true, true, true}, c{true, false, false, true};
+  EXPECT_TRUE(planes_alternate(a, b, a));
+  EXPECT_FALSE(planes_alternate({}, b, a));  // fewer than two rounds before
+  EXPECT_FALSE(planes_alternate(a, a, a));   // settled, not alternating
+  EXPECT_FALSE(planes_alternate(a, b, c));   // still changing
+  EXPECT_FALSE(planes_alternate(b, a, c));
+}
+
+TEST(RoundStop, APlaneInUseIsAKeptTiePointsValidPlane) {
+  std::vector<LocalPlane> planes(3);
+  planes[0].valid = true;
+  planes[1].valid = true;
+  const std::vector<Removal> removed{Removal::kKept, Removal::kResidual, Removal::kKept};
+  EXPECT_EQ(planes_in_use(planes, removed), (std::vector<bool>{true, false, false}));
+}
+
 }  // namespace
 }  // namespace granary::photo

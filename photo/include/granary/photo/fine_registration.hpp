@@ -66,6 +66,16 @@ AdjustmentSize add_fine_residuals(const Network& network, const std::vector<Loca
                                   const std::vector<Removal>& removed, const FineSettings& settings,
                                   NetworkEstimate* e, ceres::Problem* problem);
 
+// Per tie point: kept and with a valid cloud plane, the point-on-plane equations a round adds.
+std::vector<bool> planes_in_use(const std::vector<LocalPlane>& planes, const std::vector<Removal>& removed);
+
+// True when a round would use the planes of two rounds before and not those of the last: a few
+// tie points' planes then come and go in turn (a point without its plane moves along its depth,
+// which brings its plane back), the corrections never fall below the threshold, and the loop
+// stops, not converged, instead of running to the round limit.
+bool planes_alternate(const std::vector<bool>& two_back, const std::vector<bool>& one_back,
+                      const std::vector<bool>& now);
+
 FineResult fine_registration(const Network& network, const CloudPlanes& cloud, const NetworkEstimate& start,
                              const FineSettings& settings);
 
