@@ -188,8 +188,8 @@ void check_ascii_data(std::ifstream& in, const PcdHeader& h, const std::string& 
   }
 }
 
-// PCL's header reader does not stop at DATA: it goes on through empty lines, '#' lines and lines
-// that start with a header word, and takes them as header lines (a FIELDS line there empties the
+// PCL's header reader does not stop at DATA: it goes on through empty lines, '#' lines (after
+// leading blanks, which its stream skips) and lines that start with a header word, and takes them as header lines (a FIELDS line there empties the
 // fields, and PCL then reads out of bounds). Binary data that starts like that is refused.
 void check_no_header_after_data(std::ifstream& in, const PcdHeader& h, const std::string& path) {
   static const char* const kWords[] = {"VERSION", "FIELDS", "COLUMNS", "SIZE",   "TYPE", "COUNT",
@@ -200,9 +200,12 @@ void check_no_header_after_data(std::ifstream& in, const PcdHeader& h, const std
   head.resize(static_cast<std::size_t>(in.gcount()));
   in.clear();
   std::istringstream lines(head);
+  static const char* const kBlanks = " \t\r\v\f";  // what PCL's stream extraction skips
   for (std::string line; std::getline(lines, line);) {
-    const std::string word = line.substr(0, line.find_first_of(" \t\r"));
-    if (line.empty() || (!word.empty() && word[0] == '#')) continue;
+    const std::size_t start = line.find_first_not_of(kBlanks);
+    if (start == std::string::npos) continue;  // empty or blank: PCL reads on
+    const std::string word = line.substr(start, line.find_first_of(kBlanks, start) - start);
+    if (word[0] == '#') continue;
     for (const char* w : kWords) {
       if (word.rfind(w, 0) == 0) {
         throw ConfigError(path, 0, "DATA",

@@ -147,6 +147,10 @@ std::vector<BadCloud> bad_clouds() {
        ":3: SIZE: expected 3 entries (one per field), got 2"},
       {"fields_after_data.pcd", kPcdHead + "WIDTH 1\nPOINTS 1\nDATA binary\n# data?\nFIELDS\n" + std::string(12, 'x'),
        "DATA: expected binary data after the DATA line; it starts with a header line ('FIELDS')"},
+      // PCL's stream skips the blank before '#', takes the line as a comment and goes on to FIELDS.
+      {"indented_comment_after_data.pcd",
+       kPcdHead + "WIDTH 1\nPOINTS 1\nDATA binary\n \t#x y\n\v\nFIELDS\n" + std::string(12, 'x'),
+       "DATA: expected binary data after the DATA line; it starts with a header line ('FIELDS')"},
       {"blank_line.pcd", "VERSION .7\n\r\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n1 2 3\n",
        ":2: expected a PCD header line, got one starting with a blank or a carriage return"},
       {"no_size.pcd", "VERSION .7\nFIELDS x y z\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n",
