@@ -142,6 +142,7 @@ PhotoReport make_report(const PhotoOutcome& o) {
 
 std::string report_json(const PhotoReport& r) {
   nlohmann::json j;
+  j["kind"] = "photo";  // what granary check reads the report as
   j["preset"] = r.preset;
   j["network"] = {{"images", r.images},
                   {"tie_points", r.tie_points},
@@ -173,6 +174,7 @@ std::string report_json(const PhotoReport& r) {
                        {"precision", r.gross_precision},
                        {"recall", r.gross_recall}};
   j["pictures"] = r.pictures;
+  j["complete"] = true;  // as a LiDAR run's report: the files it names were written with it
   return j.dump(2) + "\n";
 }
 

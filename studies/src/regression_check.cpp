@@ -49,6 +49,30 @@ void compare(const BaselineCheck& c, const std::string& what, double value, std:
   out.push_back(r);
 }
 
+double number_of(const nlohmann::json& v) {
+  return v.is_boolean() ? (v.get<bool>() ? 1.0 : 0.0) : v.is_number() ? v.get<double>() : NAN;
+}
+
+// A photo report has one result, not rows: each check names a field by its dotted path
+// ("fine.total_xyz_px.rmse", "gross_errors.recall").
+void check_photo_report(const nlohmann::json& report, const std::string& file, const std::vector<BaselineCheck>& checks,
+                        std::vector<Regression>& out) {
+  for (const auto& c : checks) {
+    if (!c.sensor.empty())
+      throw core::ConfigError(file, 0, c.sensor + " " + c.method,
+                              "a photo report has no sensors or methods: name its field by path alone");
+    const nlohmann::json* field = &report;
+    std::stringstream path(c.metric);
+    for (std::string key; field != nullptr && std::getline(path, key, '.');)
+      field = field->is_object() && field->contains(key) ? &(*field)[key] : nullptr;
+    if (field == nullptr || !(field->is_number() || field->is_boolean())) {
+      out.push_back({c.metric, NAN, c.value, c.tolerance, c.metric + ": missing from the report, or not a number"});
+      continue;
+    }
+    compare(c, c.metric, number_of(*field), out);
+  }
+}
+
 }  // namespace
 
 std::vector<BaselineCheck> load_baseline(const std::string& path) {
@@ -70,8 +94,11 @@ std::vector<BaselineCheck> load_baseline(const std::string& path) {
     const std::string field = "checks[" + std::to_string(i) + "]";
     BaselineCheck b;
     try {
-      b.sensor = c.at("sensor").get<std::string>();
-      b.method = c.at("method").get<std::string>();
+      // Both or neither: a check without them names a field of a photo report by its path.
+      if (c.contains("sensor") || c.contains("method")) {
+        b.sensor = c.at("sensor").get<std::string>();
+        b.method = c.at("method").get<std::string>();
+      }
       b.metric = c.at("metric").get<std::string>();
       b.value = c.at("value").get<double>();
       b.tolerance = c.at("tolerance").get<double>();
@@ -81,6 +108,7 @@ std::vector<BaselineCheck> load_baseline(const std::string& path) {
       throw core::ConfigError(path, 0, field,
                               "expected sensor, method, metric (strings), value and tolerance (numbers)");
     }
+    if (b.metric.empty()) throw core::ConfigError(path, 0, field + ".metric", "expected a metric's name");
     if (!(b.tolerance >= 0.0)) throw core::ConfigError(path, 0, field + ".tolerance", "expected a non-negative number");
     checks.push_back(b);
   }
@@ -109,6 +137,8 @@ std::vector<Regression> check_against_baseline(const std::string& target, const 
   if (is_sweep_dir(p)) {
     const SweepSummary s = summarize_sweep(target);
     for (const auto& c : checks) {
+      if (c.sensor.empty())
+        throw core::ConfigError(target, 0, c.metric, "a sweep's checks name a sensor and a method");
       bool matched = false;
       for (const auto& row : s.rows) {
         if (row.sensor != c.sensor || row.method != c.method || (c.cell >= 0 && row.cell != c.cell)) continue;
@@ -135,10 +165,17 @@ std::vector<Regression> check_against_baseline(const std::string& target, const 
   } catch (const nlohmann::json::exception& e) {
     throw core::ConfigError(report_path.string(), 0, "", std::string("invalid JSON: ") + e.what());
   }
+  if (report.is_object() && report.value("kind", "") == "photo") {
+    check_photo_report(report, report_path.string(), checks, out);
+    return out;
+  }
   if (!report.contains("results") || !report["results"].is_array()) {
     throw core::ConfigError(report_path.string(), 0, "results", "expected a granary report with results");
   }
   for (const auto& c : checks) {
+    if (c.sensor.empty())
+      throw core::ConfigError(report_path.string(), 0, c.metric,
+                              "a check without sensor and method is for a photo report; this is a LiDAR run's");
     const nlohmann::json* row = nullptr;
     for (const auto& r : report["results"]) {
       if (r.value("sensor", "") == c.sensor && r.value("method", "") == c.method) row = &r;
@@ -148,9 +185,7 @@ std::vector<Regression> check_against_baseline(const std::string& target, const 
       out.push_back({what, NAN, c.value, c.tolerance, what + ": missing from the report"});
       continue;
     }
-    const auto& v = (*row)[c.metric];
-    const double value = v.is_boolean() ? (v.get<bool>() ? 1.0 : 0.0) : v.is_number() ? v.get<double>() : NAN;
-    compare(c, what, value, out);
+    compare(c, what, number_of((*row)[c.metric]), out);
   }
   return out;
 }

@@ -94,14 +94,59 @@ TEST(RegressionCheckTest, AReportIsCheckedRowByRow) {
             scratch.file("other.json") + ": results: expected a granary report with results");
 }
 
+// A photo report has no result rows: its checks name fields by path.
+TEST(RegressionCheckTest, APhotoReportIsCheckedFieldByField) {
+  ScratchDir scratch;
+  std::ofstream(scratch.file("report.json")) << R"({"kind": "photo", "complete": true,
+      "fine": {"total_xyz_px": {"rmse": 0.9}, "converged": false, "reason": "text"},
+      "gross_errors": {"recall": 0.8}})";
+  const auto field = [](const std::string& path, double value, double tolerance, bool higher_is_better = false) {
+    return BaselineCheck{"", "", -1, path, value, tolerance, higher_is_better};
+  };
+  EXPECT_TRUE(check_against_baseline(scratch.dir(), {field("fine.total_xyz_px.rmse", 0.8, 0.1)}).empty());
+  EXPECT_EQ(messages(check_against_baseline(scratch.dir(), {field("fine.total_xyz_px.rmse", 0.8, 0.05),
+                                                            field("gross_errors.recall", 0.9, 0.05, true),
+                                                            field("fine.converged", 1.0, 0.0, true),
+                                                            field("fine.reason", 1.0, 0.0),
+                                                            field("fine.total_xyz_px.max", 1.0, 0.0),
+                                                            field("fine.total_xyz_px.rmse.x", 1.0, 0.0)})),
+            (std::vector<std::string>{
+                "fine.total_xyz_px.rmse: 0.9 > baseline 0.8 + tolerance 0.05",
+                "gross_errors.recall: 0.8 < baseline 0.9 - tolerance 0.05",
+                "fine.converged: 0 < baseline 1 - tolerance 0",
+                "fine.reason: missing from the report, or not a number",
+                "fine.total_xyz_px.max: missing from the report, or not a number",
+                "fine.total_xyz_px.rmse.x: missing from the report, or not a number"}));
+  // A LiDAR run's check on a photo report, and a photo check on a LiDAR report, are errors.
+  EXPECT_EQ(testing::config_error_of([&] { check_against_baseline(scratch.dir(), {check("converged", 1.0, 0.0)}); }),
+            scratch.file("report.json") +
+                ": front gicp: a photo report has no sensors or methods: name its field by path alone");
+  std::ofstream(scratch.file("lidar.json")) << report_of({{"front", "gicp", true, 0.3, 0.02}}).dump();
+  EXPECT_EQ(testing::config_error_of(
+                [&] { check_against_baseline(scratch.file("lidar.json"), {field("fine.image_rmse_px", 1.0, 0.0)}); }),
+            scratch.file("lidar.json") +
+                ": fine.image_rmse_px: a check without sensor and method is for a photo report; this is a LiDAR "
+                "run's");
+}
+
+TEST(RegressionCheckTest, ASweepCheckNamesASensorAndAMethod) {
+  ScratchDir scratch;
+  fill_sweep(scratch);
+  EXPECT_EQ(testing::config_error_of([&] {
+              check_against_baseline(scratch.dir(), {BaselineCheck{"", "", -1, "success_rate", 1.0, 0.0, true}});
+            }),
+            scratch.dir() + ": success_rate: a sweep's checks name a sensor and a method");
+}
+
 TEST(RegressionCheckTest, LoadsABaseline) {
   ScratchDir scratch;
   std::ofstream(scratch.file("baseline.json")) << R"({"checks": [
              {"sensor": "rear", "method": "gicp", "metric": "rotation_error_deg", "value": 0.095, "tolerance": 0.25},
              {"sensor": "front", "method": "ndt", "metric": "success_rate", "value": 0.8, "tolerance": 0.1,
-              "cell": 2, "higher_is_better": true}]})";
+              "cell": 2, "higher_is_better": true},
+             {"metric": "fine.image_rmse_px", "value": 0.45, "tolerance": 0.05}]})";
   const std::vector<BaselineCheck> checks = load_baseline(scratch.file("baseline.json"));
-  ASSERT_EQ(checks.size(), 2u);
+  ASSERT_EQ(checks.size(), 3u);
   EXPECT_EQ(checks[0].sensor, "rear");
   EXPECT_EQ(checks[0].method, "gicp");
   EXPECT_EQ(checks[0].metric, "rotation_error_deg");
@@ -111,6 +156,9 @@ TEST(RegressionCheckTest, LoadsABaseline) {
   EXPECT_FALSE(checks[0].higher_is_better);
   EXPECT_EQ(checks[1].cell, 2);
   EXPECT_TRUE(checks[1].higher_is_better);
+  EXPECT_EQ(checks[2].sensor, "");  // a photo report's check
+  EXPECT_EQ(checks[2].method, "");
+  EXPECT_EQ(checks[2].metric, "fine.image_rmse_px");
 }
 
 TEST(RegressionCheckTest, AMalformedBaselineIsAnErrorNamingTheFile) {
@@ -128,6 +176,10 @@ TEST(RegressionCheckTest, AMalformedBaselineIsAnErrorNamingTheFile) {
       error_of(R"({"checks": [{"sensor": "rear", "method": "gicp", "metric": "converged", "value": 1, "tolerance": 0},
                                     {"sensor": "rear", "method": "gicp", "metric": "converged", "value": "high"}]})"),
       file + ": checks[1]: expected sensor, method, metric (strings), value and tolerance (numbers)");
+  EXPECT_EQ(error_of(R"({"checks": [{"sensor": "rear", "metric": "m", "value": 1, "tolerance": 0}]})"),
+            file + ": checks[0]: expected sensor, method, metric (strings), value and tolerance (numbers)");
+  EXPECT_EQ(error_of(R"({"checks": [{"metric": "", "value": 1, "tolerance": 0}]})"),
+            file + ": checks[0].metric: expected a metric's name");
   EXPECT_EQ(
       error_of(R"({"checks": [{"sensor": "rear", "method": "gicp", "metric": "m", "value": 1, "tolerance": -1}]})"),
       file + ": checks[0].tolerance: expected a non-negative number");

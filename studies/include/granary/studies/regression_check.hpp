@@ -8,7 +8,9 @@
 
 namespace granary::studies {
 
-// One limit of a baseline. For a report: the result row of `sensor` and `method`; for a sweep:
+// One limit of a baseline. For a report: the result row of `sensor` and `method`; for a photo
+// report (granary photo), no sensor or method and `metric` a field's dotted path
+// ("fine.total_xyz_px.rmse"); for a sweep:
 // the summary row of `sensor`, `method` and `cell` (every cell when cell < 0), `metric` then
 // naming a summary column (rotation_median_deg, success_rate, ...).
 struct BaselineCheck {
@@ -37,7 +39,8 @@ std::vector<BaselineCheck> load_baseline(const std::string& path);
 // is not one is a ConfigError.
 std::string unfinished_problem(const std::string& target);
 
-// A report.json file, a directory holding report.json, or a sweep directory (results.sqlite).
+// A report.json file (a LiDAR run's or a photo run's), a directory holding report.json, or a
+// sweep directory (results.sqlite). A check that does not fit the target is a ConfigError.
 std::vector<Regression> check_against_baseline(const std::string& report_or_dir,
                                                const std::vector<BaselineCheck>& checks);
 
