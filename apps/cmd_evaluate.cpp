@@ -32,7 +32,7 @@ struct EvaluateOptions {
 
 std::map<std::string, Eigen::Isometry3d> extrinsics_map(const std::string& path) {
   std::map<std::string, Eigen::Isometry3d> out;
-  for (const auto& e : experiment::read_extrinsics_yaml(path).sensors) out[e.sensor] = e.T_base_sensor;
+  for (const auto& e : core::read_extrinsics_yaml(path).sensors) out[e.sensor] = e.T_base_sensor;
   return out;
 }
 

@@ -13,7 +13,7 @@
 #include "granary/core/pose.hpp"
 #include "granary/core/progress.hpp"
 #include "granary/experiment/cloud_registration.hpp"
-#include "granary/experiment/extrinsics.hpp"
+#include "granary/core/extrinsics.hpp"
 #include "granary/experiment/pipeline_config.hpp"
 #include "thread_option.hpp"
 
@@ -24,7 +24,7 @@ struct RegisterOptions {
   std::vector<std::string> clouds;  // NAME=FILE
   std::string init;
   std::string config;
-  std::string base_frame = experiment::kDefaultBaseFrame;
+  std::string base_frame = core::kDefaultBaseFrame;
   bool base_frame_given = false;
   std::string out = "granary-register";
   std::vector<double> velocity_mps;  // empty: not moving
@@ -38,8 +38,8 @@ int run(const RegisterOptions& options) {
   if (options.base_frame.empty()) throw core::ConfigError("--base-frame", 0, "", "expected a frame name");
   std::vector<experiment::CloudInput> clouds;
   for (const auto& arg : options.clouds) clouds.push_back(parse_cloud_argument(arg));
-  const experiment::Extrinsics initial = options.init.empty() ? experiment::identity_start(clouds, options.base_frame)
-                                                              : experiment::read_extrinsics_yaml(options.init);
+  const core::Extrinsics initial = options.init.empty() ? experiment::identity_start(clouds, options.base_frame)
+                                                              : core::read_extrinsics_yaml(options.init);
   if (options.base_frame_given && initial.base_frame != options.base_frame) {
     throw core::ConfigError("--base-frame", 0, "",
                             "expected no --base-frame, or the base frame of " + options.init + " ('" +

@@ -45,17 +45,17 @@ int simulate(const SimulateOptions& options) {
 
   fs::create_directories(fs::path(options.out) / "clouds");
   core::OutputFiles files(options.out);
-  experiment::Extrinsics gt;
-  experiment::Extrinsics init;
+  core::Extrinsics gt;
+  core::Extrinsics init;
   for (const auto& s : sensors) {
     core::write_scan_pcd(files.path("clouds/" + s.mount.name + ".pcd"), s.scan);
     std::cout << s.mount.name << ": " << s.scan.size() << " points\n";
     gt.sensors.push_back({s.mount.name, s.mount.T_base_sensor});
     init.sensors.push_back({s.mount.name, s.T_base_sensor_init});
   }
-  experiment::write_extrinsics_yaml(files.path("extrinsics_gt.yaml"), gt,
+  core::write_extrinsics_yaml(files.path("extrinsics_gt.yaml"), gt,
                                     "granary: true T_base_sensor of the simulated rig");
-  experiment::write_extrinsics_yaml(files.path("extrinsics_init.yaml"), init,
+  core::write_extrinsics_yaml(files.path("extrinsics_init.yaml"), init,
                                     "granary: initial T_base_sensor (truth perturbed: the mechanical measurement)");
   files.commit();
   std::cout << "simulated in " << ms << " ms; wrote " << options.out << "/clouds/*.pcd, " << options.out

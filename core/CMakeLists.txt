@@ -13,7 +13,8 @@ add_library(granary_core
   src/atomic_file.cpp
   src/number_text.cpp
   src/progress.cpp
-  src/so3.cpp)
+  src/so3.cpp
+  src/extrinsics.cpp)
 target_include_directories(granary_core PUBLIC include)
 target_include_directories(granary_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 find_package(PNG REQUIRED)

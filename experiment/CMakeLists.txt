@@ -1,7 +1,6 @@
 add_library(granary_experiment
   src/experiment_yaml.cpp
   src/pipeline_yaml.cpp
-  src/extrinsics.cpp
   src/experiment_runner.cpp
   src/evaluation_set.cpp
   src/fixed_point.cpp

@@ -24,7 +24,8 @@ granary_test_binary(core_tests granary_core
   core/atomic_file_test.cpp
   core/number_text_test.cpp
   core/progress_test.cpp
-  core/so3_test.cpp)
+  core/so3_test.cpp
+  core/extrinsics_test.cpp)
 granary_test_binary(scenes_tests granary_scenes
   scenes/scene_test.cpp
   scenes/warehouse_test.cpp
@@ -74,7 +75,6 @@ granary_test_binary(experiment_tests granary_experiment
   experiment/report_test.cpp
   experiment/experiment_yaml_test.cpp
   experiment/experiment_scene_test.cpp
-  experiment/extrinsics_test.cpp
   experiment/default_experiment_test.cpp
   experiment/preset_experiment_test.cpp
   experiment/method_ordering_test.cpp

@@ -25,7 +25,7 @@ registration::Cloud::Ptr load_sensor_cloud(const CloudInput& input, const core::
 }
 
 // Every input loaded with its initial extrinsic, names checked.
-void load_sensors(const std::vector<CloudInput>& clouds, const Extrinsics& initial, const std::string& initial_source,
+void load_sensors(const std::vector<CloudInput>& clouds, const core::Extrinsics& initial, const std::string& initial_source,
                   CloudRegistrationOutcome& out) {
   out.initial.base_frame = initial.base_frame;
   for (const auto& c : clouds) {
@@ -38,7 +38,7 @@ void load_sensors(const std::vector<CloudInput>& clouds, const Extrinsics& initi
                               "expected a sensor name other than the base frame '" + c.name +
                                   "' (a frame cannot be its own parent; see --base-frame)");
     }
-    const NamedExtrinsic* e = initial.find(c.name);
+    const core::NamedExtrinsic* e = initial.find(c.name);
     if (e == nullptr) {
       throw core::ConfigError(initial_source, 0, "sensors." + c.name,
                               "expected the extrinsic of cloud '" + c.name + "'");
@@ -82,18 +82,18 @@ const registration::SensorCloud& CloudRegistrationOutcome::sensor(const std::str
   throw std::out_of_range("no cloud named '" + name + "'");
 }
 
-Extrinsics identity_start(const std::vector<CloudInput>& clouds, const std::string& base_frame) {
+core::Extrinsics identity_start(const std::vector<CloudInput>& clouds, const std::string& base_frame) {
   if (clouds.size() != 2) {
     throw core::ConfigError("--init", 0, "",
                             "expected coarse extrinsics for more than two clouds (only a pair may start at identity)");
   }
-  Extrinsics x;
+  core::Extrinsics x;
   x.base_frame = base_frame;
   for (const auto& c : clouds) x.sensors.push_back({c.name, Eigen::Isometry3d::Identity()});
   return x;
 }
 
-CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, const Extrinsics& initial,
+CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, const core::Extrinsics& initial,
                                          const std::string& initial_source, const PipelineConfig& config,
                                          const metrics::PointToPlaneSettings& evaluation,
                                          const core::BaseMotion& motion, const core::ProgressFn& progress) {

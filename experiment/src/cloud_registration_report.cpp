@@ -108,18 +108,18 @@ void write_cloud_outputs(const CloudRegistrationOutcome& o, const std::string& d
   const std::string extrinsics_path = files.path("extrinsics_est.yaml");
   core::write_file_atomically(files.path("report.md"),
                               cloud_evaluation_markdown(o.evaluation, extrinsics_path, "granary register"));
-  write_extrinsics_yaml(extrinsics_path, o.estimated,
+  core::write_extrinsics_yaml(extrinsics_path, o.estimated,
                         "granary register: estimated T_base_sensor by " +
                             registration::to_string(o.config.primary_method) + "; the reference '" +
                             o.star.reference.sensor + "' keeps its initial extrinsic");
-  core::write_file_atomically(files.path("extrinsics_est.urdf"), urdf_robot(o.estimated));
-  core::write_file_atomically(files.path("extrinsics_est_static_tf.txt"), static_transform_commands(o.estimated));
+  core::write_file_atomically(files.path("extrinsics_est.urdf"), core::urdf_robot(o.estimated));
+  core::write_file_atomically(files.path("extrinsics_est_static_tf.txt"), core::static_transform_commands(o.estimated));
   const std::string top_view_path = files.path("top_view.png");
   write_top_view_png(top_view_path, *o.evaluation.merged, o.evaluation.merged_sensor_index);
   pcl::PointCloud<pcl::PointXYZRGB> merged;
   for (std::size_t i = 0; i < o.sensors.size(); ++i) {
     const auto& s = o.sensors[i];
-    const NamedExtrinsic* e = o.estimated.find(s.name);
+    const core::NamedExtrinsic* e = o.estimated.find(s.name);
     const auto cloud_base = registration::transformed(*s.cloud, e ? e->T_base_sensor : s.T_base_sensor_init);
     const std::vector<int> c = sensor_colour(static_cast<int>(i));  // the colours of the top views
     for (const auto& p : *cloud_base) {

@@ -8,7 +8,7 @@
 #include "granary/core/pose.hpp"
 #include "granary/core/yaml_text.hpp"
 #include "granary/experiment/experiment.hpp"
-#include "granary/experiment/extrinsics.hpp"
+#include "granary/core/extrinsics.hpp"
 #include "granary/scenes/scene_yaml.hpp"
 #include "granary/sim/lidar_catalogue.hpp"
 #include "pipeline_yaml.hpp"
@@ -52,7 +52,7 @@ sim::SensorMount read_sensor(core::MapReader& r) {
   }
   if (overrides.size() > 0) sim::apply_lidar_overrides(s.model, overrides, r.file(), r.field("model"));
   s.model.physics.range_noise_sigma_m = r.non_negative("range_noise_sigma_m", s.model.physics.range_noise_sigma_m);
-  s.T_base_sensor = read_pose(r, Eigen::Isometry3d::Identity(), kMaxSensorOffsetM);
+  s.T_base_sensor = read_pose(r, Eigen::Isometry3d::Identity(), core::kMaxSensorOffsetM);
   if (r.has("azimuth_window_deg")) {
     const Eigen::Vector2d w = r.vec2("azimuth_window_deg", {-180.0, 180.0});
     if (!(w.y() > w.x()) || w.y() - w.x() > 360.0) {
@@ -132,8 +132,8 @@ ExperimentConfig parse_document(const YAML::Node& root, const std::string& sourc
       sim::SensorMount mount = read_sensor(s);
       s.reject_unknown();
       if (c.rig.has(mount.name)) s.fail("name", "expected unique sensor names, got '" + mount.name + "' twice");
-      if (mount.name == kDefaultBaseFrame) {
-        s.fail("name", "expected a name other than the base frame '" + kDefaultBaseFrame + "'");
+      if (mount.name == core::kDefaultBaseFrame) {
+        s.fail("name", "expected a name other than the base frame '" + core::kDefaultBaseFrame + "'");
       }
       c.rig.sensors.push_back(mount);
     }

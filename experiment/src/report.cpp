@@ -333,10 +333,10 @@ void write_outputs(const ExperimentOutcome& o, const std::string& dir) {
     const MergedCloud merged = merged_cloud(o, extrinsics);
     write_top_view_png(files.path(file), *merged.cloud, merged.sensor_index);
   }
-  Extrinsics gt;
-  Extrinsics init;
-  Extrinsics est;
-  gt.base_frame = init.base_frame = est.base_frame = kDefaultBaseFrame;
+  core::Extrinsics gt;
+  core::Extrinsics init;
+  core::Extrinsics est;
+  gt.base_frame = init.base_frame = est.base_frame = core::kDefaultBaseFrame;
   for (const auto& s : o.sensors) {
     core::write_scan_pcd(files.path("clouds/" + s.mount.name + ".pcd"), s.scan);
     gt.sensors.push_back({s.mount.name, s.mount.T_base_sensor});
@@ -348,14 +348,14 @@ void write_outputs(const ExperimentOutcome& o, const std::string& dir) {
       }
     }
   }
-  write_extrinsics_yaml(files.path("extrinsics_gt.yaml"), gt, "granary: true T_base_sensor of the simulated rig");
-  write_extrinsics_yaml(files.path("extrinsics_init.yaml"), init,
+  core::write_extrinsics_yaml(files.path("extrinsics_gt.yaml"), gt, "granary: true T_base_sensor of the simulated rig");
+  core::write_extrinsics_yaml(files.path("extrinsics_init.yaml"), init,
                         "granary: initial T_base_sensor (truth perturbed: the mechanical measurement)");
-  write_extrinsics_yaml(files.path("extrinsics_est.yaml"), est,
+  core::write_extrinsics_yaml(files.path("extrinsics_est.yaml"), est,
                         "granary: estimated T_base_sensor by " + registration::to_string(o.config.primary_method) +
                             "; the reference '" + o.star.reference.sensor + "' keeps its initial extrinsic");
-  core::write_file_atomically(files.path("extrinsics_est.urdf"), urdf_robot(est));
-  core::write_file_atomically(files.path("extrinsics_est_static_tf.txt"), static_transform_commands(est));
+  core::write_file_atomically(files.path("extrinsics_est.urdf"), core::urdf_robot(est));
+  core::write_file_atomically(files.path("extrinsics_est_static_tf.txt"), core::static_transform_commands(est));
   nlohmann::json report = report_json(o);
   report["complete"] = true;
   core::write_file_atomically(files.path("report.json"), report.dump(2) + "\n");

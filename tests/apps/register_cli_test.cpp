@@ -10,13 +10,13 @@
 #include "granary/core/cloud_file.hpp"
 #include "granary/core/pose.hpp"
 #include "granary/experiment/cloud_registration.hpp"
-#include "granary/experiment/extrinsics.hpp"
+#include "granary/core/extrinsics.hpp"
 
 namespace {
 
 using namespace granary::testing;
-using granary::experiment::Extrinsics;
-using granary::experiment::read_extrinsics_yaml;
+using granary::core::Extrinsics;
+using granary::core::read_extrinsics_yaml;
 
 Eigen::Isometry3d relative(const Extrinsics& x, const std::string& target, const std::string& source) {
   return x.find(target)->T_base_sensor.inverse() * x.find(source)->T_base_sensor;

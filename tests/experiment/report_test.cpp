@@ -132,7 +132,7 @@ void check_top_views(const fs::path& dir) {
 
 void check_extrinsics_round_trip(const fs::path& dir) {
   const auto report = nlohmann::json::parse(slurp(dir / "report.json"));
-  const Extrinsics read = read_extrinsics_yaml((dir / "extrinsics_est.yaml").string());
+  const core::Extrinsics read = core::read_extrinsics_yaml((dir / "extrinsics_est.yaml").string());
   ASSERT_EQ(read.sensors.size(), 3u);
   for (const auto& e : read.sensors) {
     for (const auto& r : report["results"]) {
@@ -144,8 +144,8 @@ void check_extrinsics_round_trip(const fs::path& dir) {
   }
   // Written again and read back: the same transforms.
   const fs::path again = dir / "again.yaml";
-  write_extrinsics_yaml(again.string(), read, "round trip");
-  const Extrinsics reread = read_extrinsics_yaml(again.string());
+  core::write_extrinsics_yaml(again.string(), read, "round trip");
+  const core::Extrinsics reread = core::read_extrinsics_yaml(again.string());
   ASSERT_EQ(reread.sensors.size(), read.sensors.size());
   for (std::size_t i = 0; i < read.sensors.size(); ++i) {
     EXPECT_EQ(reread.sensors[i].sensor, read.sensors[i].sensor);

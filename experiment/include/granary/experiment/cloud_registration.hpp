@@ -10,7 +10,7 @@
 #include "granary/core/lidar_point.hpp"
 #include "granary/core/motion.hpp"
 #include "granary/core/progress.hpp"
-#include "granary/experiment/extrinsics.hpp"
+#include "granary/core/extrinsics.hpp"
 #include "granary/experiment/pipeline_config.hpp"
 #include "granary/metrics/cloud_evaluation.hpp"
 #include "granary/metrics/point_to_plane.hpp"
@@ -26,11 +26,11 @@ struct CloudInput {
 
 struct CloudRegistrationOutcome {
   std::vector<registration::SensorCloud> sensors;  // as loaded, with their initial extrinsics
-  Extrinsics initial;
+  core::Extrinsics initial;
   PipelineConfig config;
   registration::StarResult star;
   std::vector<metrics::SymmetricPointToPlaneError> point_to_plane;  // one per star.registrations entry
-  Extrinsics estimated;                                             // by the primary method
+  core::Extrinsics estimated;                                             // by the primary method
   // The truth-free metrics of the estimate: RANSAC planar consistency and map quality.
   metrics::CloudEvaluationSettings evaluation_settings;
   metrics::CloudEvaluation evaluation;
@@ -41,7 +41,7 @@ struct CloudRegistrationOutcome {
 
 // The start of a pair registered without coarse extrinsics: both clouds at identity in
 // `base_frame`. ConfigError (naming --init) for any number of clouds but two.
-Extrinsics identity_start(const std::vector<CloudInput>& clouds, const std::string& base_frame);
+core::Extrinsics identity_start(const std::vector<CloudInput>& clouds, const std::string& base_frame);
 
 // `initial` holds every cloud's coarse T_base_sensor (`initial_source` names where it came from,
 // for errors). Throws ConfigError for input that names no cloud, a sensor missing from the
@@ -49,7 +49,7 @@ Extrinsics identity_start(const std::vector<CloudInput>& clouds, const std::stri
 // that cannot be registered. With a moving `motion`, every scan is first deskewed into its
 // sensor's frame at its start (the clouds need per-point time, load_timed_scan), through its
 // initial extrinsic. `progress` hears of each finished registration.
-CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, const Extrinsics& initial,
+CloudRegistrationOutcome register_clouds(const std::vector<CloudInput>& clouds, const core::Extrinsics& initial,
                                          const std::string& initial_source, const PipelineConfig& config,
                                          const metrics::PointToPlaneSettings& evaluation = {},
                                          const core::BaseMotion& motion = {}, const core::ProgressFn& progress = {});

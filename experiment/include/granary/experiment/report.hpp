@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "granary/experiment/experiment_runner.hpp"
-#include "granary/experiment/extrinsics.hpp"
+#include "granary/core/extrinsics.hpp"
 
 namespace granary::experiment {
 

@@ -1,4 +1,4 @@
-#include "granary/experiment/extrinsics.hpp"
+#include "granary/core/extrinsics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include "granary/core/config_error.hpp"
 #include "granary/core/pose.hpp"
 
-namespace granary::experiment {
+namespace granary::core {
 namespace {
 
 namespace fs = std::filesystem;
@@ -119,4 +119,4 @@ TEST(ExtrinsicsTest, ASensorNamedLikeTheBaseFrameIsRefused) {
 }
 
 }  // namespace
-}  // namespace granary::experiment
+}  // namespace granary::core

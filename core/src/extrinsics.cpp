@@ -1,4 +1,4 @@
-#include "granary/experiment/extrinsics.hpp"
+#include "granary/core/extrinsics.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,7 +15,7 @@
 #include "granary/core/pose.hpp"
 #include "granary/core/yaml_text.hpp"
 
-namespace granary::experiment {
+namespace granary::core {
 namespace {
 
 // The shortest text that reads back to the same double (at most 17 significant digits), so a
@@ -207,4 +207,4 @@ std::string static_transform_commands(const Extrinsics& x) {
   return out.str();
 }
 
-}  // namespace granary::experiment
+}  // namespace granary::core

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace granary::experiment {
+namespace granary::core {
 
 // How far from the base frame a sensor may be, per coordinate (docs/limits.md).
 constexpr double kMaxSensorOffsetM = 1000.0;
@@ -44,4 +44,4 @@ std::string urdf_robot(const Extrinsics& extrinsics, const std::string& robot_na
 // flag form, then in the ROS 1 positional form, each block under a `#` comment line.
 std::string static_transform_commands(const Extrinsics& extrinsics);
 
-}  // namespace granary::experiment
+}  // namespace granary::core
