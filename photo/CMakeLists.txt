@@ -4,6 +4,7 @@ add_library(granary_photo
   src/collinearity_jacobian.cpp
   src/network.cpp
   src/reference_cloud.cpp
+  src/rig_reference.cpp
   src/triangulation.cpp
   src/coarse_start.cpp
   src/cloud_planes.cpp

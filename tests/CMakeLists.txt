@@ -56,7 +56,8 @@ granary_test_binary(photo_tests granary_photo
   photo/photo_pipeline_test.cpp
   photo/network_image_test.cpp
   photo/network_covariance_test.cpp
-  photo/truth_model_test.cpp)
+  photo/truth_model_test.cpp
+  photo/rig_reference_test.cpp)
 granary_test_binary(registration_tests granary_registration
   registration/method_test.cpp
   registration/convergence_test.cpp

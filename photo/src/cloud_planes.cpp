@@ -52,7 +52,8 @@ LocalPlane CloudPlanes::fit(const Eigen::Vector3d& query, const PlaneFitSettings
   plane.directions[0] = eig.eigenvectors().col(2);
   plane.directions[1] = eig.eigenvectors().col(1);
   plane.rms_m = std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
-  plane.valid = plane.radius_m <= s.max_radius_m && plane.rms_m <= s.max_rms_m;
+  plane.span_m = std::sqrt(std::max(0.0, eig.eigenvalues()(1)));
+  plane.valid = plane.radius_m <= s.max_radius_m && plane.rms_m <= s.max_rms_m && plane.span_m >= s.min_span_m;
   return plane;
 }
 

@@ -1,6 +1,11 @@
 #include "granary/photo/photo_yaml.hpp"
 
+#include <cmath>
+#include <filesystem>
+
 #include "granary/core/config_reader.hpp"
+#include "granary/core/extrinsics.hpp"
+#include "granary/core/pose.hpp"
 #include "granary/core/yaml_text.hpp"
 
 namespace granary::photo {
@@ -51,6 +56,49 @@ void read_fine(core::MapReader& top, FineSettings* f) {
   r.reject_unknown();
 }
 
+// [[x, y, z, yaw_deg], ...]: the robot base's origin in the world and its heading.
+std::vector<Eigen::Isometry3d> read_stations(core::MapReader& r) {
+  const YAML::Node list = r.node("stations");
+  if (!list.IsSequence() || list.size() == 0 || list.size() > 100)
+    r.fail("stations", "expected a list of 1 to 100 stations [x, y, z, yaw_deg] (metres, degrees)");
+  std::vector<Eigen::Isometry3d> stations;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node item = list[i];
+    const std::string field = r.field("stations") + "[" + std::to_string(i) + "]";
+    double v[4] = {0.0, 0.0, 0.0, 0.0};
+    bool ok = item.IsSequence() && item.size() == 4;
+    for (std::size_t k = 0; ok && k < 4; ++k) {
+      ok = item[k].IsScalar() && YAML::convert<double>::decode(item[k], v[k]) && std::isfinite(v[k]) &&
+           std::abs(v[k]) <= (k < 3 ? 1e6 : 360.0);
+    }
+    if (!ok) r.fail_at(item, field, "expected [x, y, z, yaw_deg]: metres within 1e6, degrees within 360");
+    stations.push_back(core::make_pose({v[0], v[1], v[2]}, {0.0, 0.0, v[3] * core::kPi / 180.0}));
+  }
+  return stations;
+}
+
+void read_reference(core::MapReader& top, const std::string& source, PhotoExperiment* e) {
+  core::MapReader r = core::child_map(top, "reference");
+  const std::string kind = r.text("source", to_string(e->reference));
+  if (kind != "scanner" && kind != "rig") r.fail("source", "expected scanner or rig, got '" + kind + "'");
+  e->reference = kind == "rig" ? ReferenceSource::kRig : ReferenceSource::kScanner;
+  const bool rig = e->reference == ReferenceSource::kRig;
+  // Each field belongs to one source: a field the run would ignore is refused, not dropped.
+  if (rig && r.has("range_noise_m")) r.fail("range_noise_m", "is the scanner's: the rig's sensors carry their own noise");
+  if (!rig && r.has("extrinsics")) r.fail("extrinsics", "is the rig's: set source: rig");
+  if (!rig && r.has("stations")) r.fail("stations", "is the rig's: set source: rig");
+  e->scan.range_noise_m = r.non_negative("range_noise_m", e->scan.range_noise_m);
+  if (r.has("stations")) e->rig_reference.T_world_base = read_stations(r);
+  const std::string extrinsics = r.text("extrinsics", "truth");
+  if (extrinsics != "truth") {
+    const std::filesystem::path path = std::filesystem::path(source).parent_path() / extrinsics;
+    e->rig_reference.extrinsics_source = path.string();
+    e->rig_reference.merged_with = core::read_extrinsics_yaml(path.string());
+    e->rig_reference.validate();
+  }
+  r.reject_unknown();
+}
+
 }  // namespace
 
 PhotoExperiment photo_experiment_from_yaml(const std::string& yaml_text, const std::string& source) {
@@ -64,11 +112,7 @@ PhotoExperiment photo_experiment_from_yaml(const std::string& yaml_text, const s
   e.scene = top.text("scene", e.scene);
   read_network(top, &e.network);
   read_tie_points(top, &e.network);
-  {
-    core::MapReader r = core::child_map(top, "reference");
-    e.scan.range_noise_m = r.non_negative("range_noise_m", e.scan.range_noise_m);
-    r.reject_unknown();
-  }
+  read_reference(top, source, &e);
   derive_settings(&e);  // the coarse and fine settings follow the network's; the file's own go on top
   read_coarse(top, &e.coarse);
   read_fine(top, &e.fine);

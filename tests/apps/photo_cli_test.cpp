@@ -21,6 +21,30 @@ TEST_F(CliTest, PhotoWritesTheReportsAndBothPicturesAndListsThem) {
   EXPECT_TRUE(j["fine"]["camera_covariance_valid"].get<bool>());
 }
 
+// The imagery registered to the LiDAR rig's merged scans at a calibration being judged: here the
+// mechanical-measurement start `granary simulate` writes (about 2 deg and 5 cm per sensor).
+TEST_F(CliTest, PhotoTakesTheRigsScansAtTheExtrinsicsOfAFile) {
+  ASSERT_EQ(granary("simulate " + std::string(GRANARY_SOURCE_DIR) + "/experiments/default.yaml --out " + path("sim"))
+                .exit_code,
+            0);
+  const std::string common = "preset: close-range\nseed: 44\ntie_points: {count: 60, check_points: 20}\n";
+  write("truth.yaml", common + "reference: {source: rig}\n");
+  write("init.yaml", common + "reference: {source: rig, extrinsics: sim/extrinsics_init.yaml}\n");
+  const Outcome truth = granary("photo " + path("truth.yaml") + " --out " + path("truth"));
+  const Outcome init = granary("photo " + path("init.yaml") + " --out " + path("init"));
+  ASSERT_EQ(truth.exit_code, 0) << truth.err;
+  ASSERT_EQ(init.exit_code, 0) << init.err;
+  const nlohmann::json t = nlohmann::json::parse(slurp(dir / "truth" / "report.json"));
+  const nlohmann::json i = nlohmann::json::parse(slurp(dir / "init" / "report.json"));
+  EXPECT_EQ(t["reference"], nlohmann::json({{"source", "rig"}, {"extrinsics", "truth"}}));
+  EXPECT_EQ(i["reference"]["extrinsics"], path("sim/extrinsics_init.yaml"));
+  EXPECT_NE(slurp(dir / "init" / "report.md").find("the LiDAR rig's merged scans at " + path("sim/extrinsics_init.yaml")),
+            std::string::npos);
+  // The calibration error shows in the imagery's cameras, scored against truth.
+  EXPECT_GT(i["fine"]["eop_error"]["position_rmse_m"].get<double>(),
+            2.0 * t["fine"]["eop_error"]["position_rmse_m"].get<double>());
+}
+
 TEST_F(CliTest, CheckGatesAPhotoReportOnItsFields) {
   write("small.yaml", "preset: close-range\nseed: 43\ntie_points: {count: 60, check_points: 20}\n");
   ASSERT_EQ(granary("photo " + path("small.yaml") + " --out " + path("out")).exit_code, 0);

@@ -179,6 +179,17 @@ extr("nan.yaml", ex("xyz_m: [.nan, 0, 1.9], rpy_deg: [0, 0, 0]"), "xyz_m")
 extr("short_xyz.yaml", ex("xyz_m: [0, 1.9], rpy_deg: [0, 0, 0]"), "xyz_m")
 case("extr_evaluate_missing", "nowhere.yaml", "evaluate --cloud top=good.pcd --cloud front=good.pcd --extrinsics nowhere.yaml --out out")
 
+# Photo experiments, through `photo`.
+def photo(name, text, expect):
+    w(name, text); case("photo_" + name.replace(".", "_"), expect, f"photo {name} --out out")
+photo("photo_preset.yaml", "preset: drone\n", "preset")
+photo("photo_source.yaml", "reference: {source: lidar}\n", "reference.source")
+photo("photo_noise_on_rig.yaml", "reference: {source: rig, range_noise_m: 0.01}\n", "reference.range_noise_m")
+photo("photo_stations.yaml", "reference: {source: rig, stations: [[1, 2, 0]]}\n", "reference.stations[0]")
+photo("photo_far_station.yaml", "reference: {source: rig, stations: [[1.0e30, 2, 0, 0]]}\n", "reference.stations[0]")
+photo("photo_extrinsics_missing.yaml", "reference: {source: rig, extrinsics: nowhere.yaml}\n", "nowhere.yaml")
+photo("photo_extrinsics_one.yaml", "reference: {source: rig, extrinsics: missing_sensor.yaml}\n", "sensors.front")
+
 # Options.
 case("opt_threads_negative", "--threads", "run --threads -1 --out out")
 case("opt_threads_huge", "--threads", "run --threads 100000 --out out")

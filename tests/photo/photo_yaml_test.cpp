@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
+#include "../temp_path.hpp"
 #include "granary/core/config_error.hpp"
+#include "granary/core/extrinsics.hpp"
 
 namespace granary::photo {
 namespace {
@@ -32,6 +37,50 @@ TEST(PhotoYaml, InvalidInputNamesFileLineAndField) {
   EXPECT_NE(error_of("tie_points:\n  gross_fraction: 0.7\n").find("p.yaml:2: tie_points.gross_fraction"),
             std::string::npos);
   EXPECT_NE(error_of("network: {image_cnt: 3}\n").find("network.image_cnt"), std::string::npos);
+}
+
+TEST(PhotoYaml, TheRigReferenceIsReadWithItsStationsAndExtrinsics) {
+  const std::filesystem::path dir = testing::unique_temp_path("photo_rig");
+  std::filesystem::create_directories(dir);
+  core::Extrinsics x;
+  for (const auto& mount : sim::default_rig().sensors) x.sensors.push_back({mount.name, mount.T_base_sensor});
+  x.sensors[1].T_base_sensor.translation().z() += 0.05;
+  core::write_extrinsics_yaml((dir / "est.yaml").string(), x, "test");
+  const std::string file = (dir / "p.yaml").string();
+  const PhotoExperiment e = photo_experiment_from_yaml(
+      "reference: {source: rig, extrinsics: est.yaml, stations: [[1, 2, 0, 90], [3, 4, 0.5, -45]]}\n", file);
+  EXPECT_EQ(e.reference, ReferenceSource::kRig);
+  ASSERT_EQ(e.rig_reference.T_world_base.size(), 2u);
+  EXPECT_TRUE(e.rig_reference.T_world_base[1].translation().isApprox(Eigen::Vector3d(3, 4, 0.5)));
+  EXPECT_NEAR(e.rig_reference.T_world_base[0].linear()(1, 0), 1.0, 1e-12);  // x turned to +y
+  EXPECT_EQ(e.rig_reference.extrinsics_source, (dir / "est.yaml").string());  // beside the experiment
+  ASSERT_EQ(e.rig_reference.merged_with.sensors.size(), 3u);
+  EXPECT_DOUBLE_EQ(e.rig_reference.merged_with.find(x.sensors[1].sensor)->T_base_sensor.translation().z(),
+                   x.sensors[1].T_base_sensor.translation().z());
+  // The plane fits follow the rig's noise (2 cm, the Livox), not the survey scanner's.
+  EXPECT_DOUBLE_EQ(e.fine.plane_fit.max_rms_m, 2.0 * 0.02 + 2e-4);
+
+  x.sensors.pop_back();
+  core::write_extrinsics_yaml((dir / "two.yaml").string(), x, "test");
+  EXPECT_EQ(error_of("reference: {source: rig, extrinsics: " + (dir / "two.yaml").string() + "}\n"),
+            (dir / "two.yaml").string() +
+                ": sensors.rear: expected an extrinsic for every sensor of the rig (top, front, rear)");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PhotoYaml, AReferenceFieldOfTheOtherSourceIsRefused) {
+  EXPECT_EQ(error_of("reference: {source: lidar}\n"),
+            "p.yaml:1: reference.source: expected scanner or rig, got 'lidar'");
+  EXPECT_EQ(error_of("reference: {source: rig, range_noise_m: 0.01}\n"),
+            "p.yaml:1: reference.range_noise_m: is the scanner's: the rig's sensors carry their own noise");
+  EXPECT_EQ(error_of("reference: {extrinsics: est.yaml}\n"),
+            "p.yaml:1: reference.extrinsics: is the rig's: set source: rig");
+  EXPECT_NE(error_of("reference: {source: rig, stations: [[1, 2, 0]]}\n").find("reference.stations[0]: expected [x, y, z, yaw_deg]"),
+            std::string::npos);
+  EXPECT_NE(error_of("reference: {source: rig, stations: []}\n").find("reference.stations: expected a list of 1 to 100"),
+            std::string::npos);
+  EXPECT_NE(error_of("reference: {source: rig, extrinsics: /nonexistent/est.yaml}\n").find("/nonexistent/est.yaml"),
+            std::string::npos);
 }
 
 }  // namespace

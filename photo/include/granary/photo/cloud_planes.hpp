@@ -15,6 +15,7 @@ struct LocalPlane {
   Eigen::Vector3d directions[2];  // the plane's direction vectors
   double rms_m = 0.0;             // of the fitted points about the plane
   double radius_m = 0.0;          // of the farthest neighbour from the query
+  double span_m = 0.0;            // RMS spread along the narrower direction vector
 
   double distance(const Eigen::Vector3d& p) const { return normal.dot(p - centroid); }
 };
@@ -23,6 +24,10 @@ struct PlaneFitSettings {
   int neighbours = 20;
   double max_radius_m = 0.1;  // the farthest neighbour may be this far from the query
   double max_rms_m = 0.01;    // a patch rougher than this is not a plane (an edge, a corner)
+  // The patch's narrower in-plane spread must reach this: neighbours along one scan line (a
+  // spinning LiDAR's ring) span a line and the range noise, and their "normal" is perpendicular
+  // to the beams, not to the surface. 0: no such test.
+  double min_span_m = 0.0;
 };
 
 class CloudPlanes {

@@ -1,0 +1,1 @@
+reference: {source: rig, extrinsics: nowhere.yaml}

@@ -1,0 +1,1 @@
+reference: {source: rig, extrinsics: missing_sensor.yaml}

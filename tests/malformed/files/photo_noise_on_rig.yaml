@@ -1,0 +1,1 @@
+reference: {source: rig, range_noise_m: 0.01}

@@ -1,0 +1,1 @@
+reference: {source: rig, stations: [[1, 2, 0]]}
