@@ -9,6 +9,7 @@
 #include "granary/core/atomic_file.hpp"
 #include "granary/core/config_error.hpp"
 #include "granary/studies/axis_bias.hpp"
+#include "granary/studies/photo_summary.hpp"
 #include "granary/studies/rig_summary.hpp"
 #include "granary/studies/store_merge.hpp"
 #include "granary/studies/sweep.hpp"
@@ -77,9 +78,29 @@ struct SummarizeArgs {
   double max_translation_m = studies::SuccessCriterion{}.max_translation_m;
 };
 
+// A photo study's summary: its own columns, no success thresholds (docs/studies.md).
+int summarize_photo(const studies::SweepSummary& s, const studies::ResultsStore& store, const std::string& dir) {
+  const std::vector<studies::PhotoCellSummary> rows = studies::photo_summary(store);
+  std::cout << studies::photo_summary_table(s.name, rows);
+  core::OutputFiles files(dir);
+  core::write_file_atomically(files.path("summary.csv"), studies::photo_summary_csv(rows));
+  core::write_file_atomically(files.path("summary.md"), studies::photo_summary_markdown(s.name, rows));
+  files.commit();
+  const fs::path d(dir);
+  std::cout << "\nwrote " << (d / "summary.csv").string() << ", " << (d / "summary.md").string() << "\n";
+  return kExitOk;
+}
+
 int run_summarize(const SummarizeArgs& a) {
   studies::SuccessCriterion success{a.max_rotation_deg, a.max_translation_m};
   const studies::SweepSummary s = studies::summarize_sweep(a.dir, success);
+  {
+    const studies::ResultsStore store((fs::path(a.dir) / "results.sqlite").string(), studies::StoreAccess::kReadOnly);
+    if (studies::is_photo_store(store)) {
+      core::require_writable_directory(a.dir, "summarize DIR");
+      return summarize_photo(s, store, a.dir);
+    }
+  }
   core::require_writable_directory(a.dir, "summarize DIR");
   std::cout << studies::summary_table(s);
   core::OutputFiles files(a.dir);

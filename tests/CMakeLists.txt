@@ -99,6 +99,7 @@ granary_test_binary(studies_tests granary_studies
   studies/axis_bias_test.cpp
   studies/rig_summary_test.cpp
   studies/regression_check_test.cpp
+  studies/photo_sweep_test.cpp
   studies/slurm_job_test.cpp
   studies/store_merge_test.cpp)
 granary_test_binary(apps_tests granary_studies

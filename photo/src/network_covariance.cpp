@@ -26,6 +26,9 @@ CameraCovariance camera_covariance(const Network& net, const FineResult& fine, c
     for (std::size_t j = i; j < blocks.size(); ++j) pairs.emplace_back(blocks[i], blocks[j]);
   ceres::Covariance::Options options;
   options.algorithm_type = ceres::SPARSE_QR;  // fails, rather than guesses, on a rank-deficient datum
+  // Eigen's QR, not SuiteSparse's: with two trials at once (a sweep's --jobs 2) SuiteSparse's
+  // gave covariances that differ in the last bits from one trial at a time.
+  options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
   options.num_threads = s.threads;
   ceres::Covariance covariance(options);
   if (!covariance.Compute(pairs, &problem)) return out;

@@ -77,7 +77,7 @@ std::vector<Eigen::Isometry3d> read_stations(core::MapReader& r) {
   return stations;
 }
 
-void read_reference(core::MapReader& top, const std::string& source, PhotoExperiment* e) {
+void read_reference(core::MapReader& top, const std::string& base_dir, PhotoExperiment* e) {
   core::MapReader r = core::child_map(top, "reference");
   const std::string kind = r.text("source", to_string(e->reference));
   if (kind != "scanner" && kind != "rig") r.fail("source", "expected scanner or rig, got '" + kind + "'");
@@ -91,7 +91,7 @@ void read_reference(core::MapReader& top, const std::string& source, PhotoExperi
   if (r.has("stations")) e->rig_reference.T_world_base = read_stations(r);
   const std::string extrinsics = r.text("extrinsics", "truth");
   if (extrinsics != "truth") {
-    const std::filesystem::path path = std::filesystem::path(source).parent_path() / extrinsics;
+    const std::filesystem::path path = std::filesystem::path(base_dir) / extrinsics;
     e->rig_reference.extrinsics_source = path.string();
     e->rig_reference.merged_with = core::read_extrinsics_yaml(path.string());
     e->rig_reference.validate();
@@ -102,6 +102,11 @@ void read_reference(core::MapReader& top, const std::string& source, PhotoExperi
 }  // namespace
 
 PhotoExperiment photo_experiment_from_yaml(const std::string& yaml_text, const std::string& source) {
+  return photo_experiment_from_yaml(yaml_text, source, std::filesystem::path(source).parent_path().string());
+}
+
+PhotoExperiment photo_experiment_from_yaml(const std::string& yaml_text, const std::string& source,
+                                           const std::string& base_dir) {
   const YAML::Node root = core::parse_yaml(yaml_text, source);
   core::MapReader top(source, root, "");
   const std::string preset = top.text("preset", "close-range");
@@ -112,7 +117,7 @@ PhotoExperiment photo_experiment_from_yaml(const std::string& yaml_text, const s
   e.scene = top.text("scene", e.scene);
   read_network(top, &e.network);
   read_tie_points(top, &e.network);
-  read_reference(top, source, &e);
+  read_reference(top, base_dir, &e);
   derive_settings(&e);  // the coarse and fine settings follow the network's; the file's own go on top
   read_coarse(top, &e.coarse);
   read_fine(top, &e.fine);

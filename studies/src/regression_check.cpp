@@ -8,6 +8,8 @@
 
 #include "granary/core/config_error.hpp"
 #include "granary/experiment/run_completeness.hpp"
+#include "granary/studies/photo_summary.hpp"
+#include "granary/studies/results_store.hpp"
 #include "granary/studies/sweep_summary.hpp"
 
 namespace granary::studies {
@@ -73,6 +75,28 @@ void check_photo_report(const nlohmann::json& report, const std::string& file, c
   }
 }
 
+// A photo study's summary rows, each check on every cell or on its `cell`; no sensor or method.
+void check_photo_sweep(const std::vector<PhotoCellSummary>& rows, const std::string& target,
+                       const std::vector<BaselineCheck>& checks, std::vector<Regression>& out) {
+  for (const auto& c : checks) {
+    if (!c.sensor.empty())
+      throw core::ConfigError(target, 0, c.sensor + " " + c.method,
+                              "a photo study has no sensors or methods: name a summary column alone");
+    bool matched = false;
+    for (const auto& row : rows) {
+      if (c.cell >= 0 && row.cell != c.cell) continue;
+      bool known = false;
+      const double v = photo_metric(row, c.metric, known);
+      if (!known)
+        throw core::ConfigError(target, 0, c.metric,
+                                "expected a photo summary column (fine_total_rmse_px_median, check_ratio_pooled, ...)");
+      matched = true;
+      compare(c, "cell " + std::to_string(row.cell) + " " + c.metric, v, out);
+    }
+    if (!matched) out.push_back({c.metric, NAN, c.value, c.tolerance, c.metric + ": missing from the study"});
+  }
+}
+
 }  // namespace
 
 std::vector<BaselineCheck> load_baseline(const std::string& path) {
@@ -135,6 +159,11 @@ std::vector<Regression> check_against_baseline(const std::string& target, const 
   std::vector<Regression> out;
   const fs::path p(target);
   if (is_sweep_dir(p)) {
+    const ResultsStore store((p / "results.sqlite").string(), StoreAccess::kReadOnly);
+    if (is_photo_store(store)) {
+      check_photo_sweep(photo_summary(store), target, checks, out);
+      return out;
+    }
     const SweepSummary s = summarize_sweep(target);
     for (const auto& c : checks) {
       if (c.sensor.empty())

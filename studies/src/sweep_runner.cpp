@@ -9,7 +9,10 @@
 #include "granary/core/progress.hpp"
 #include "granary/experiment/experiment_runner.hpp"
 #include "granary/experiment/report.hpp"
+#include "granary/photo/photo_report.hpp"
 #include "granary/registration/pipeline.hpp"
+#include "granary/scenes/scene_spec.hpp"
+#include "granary/scenes/scene_yaml.hpp"
 #include "granary/studies/results_store.hpp"
 #include "granary/studies/store_lock.hpp"
 #include "granary/studies/sweep.hpp"
@@ -32,6 +35,12 @@ std::string params_json(const SweepCell& cell) {
   return j.dump();
 }
 
+// A photo trial's report: the one `granary photo` writes, without its pictures.
+nlohmann::json photo_report(const photo::PhotoExperiment& e) {
+  const scenes::Scene scene = scenes::build_scene(scenes::scene_spec_from_argument(e.scene));
+  return nlohmann::json::parse(photo::report_json(photo::make_report(photo::run_photo(e, scene))));
+}
+
 // One trial, its report into `report`; a trial that throws (bad geometry for its cell) is a
 // stored result with its error, not the end of the sweep.
 StoredTrial run_trial(const SweepSpec& spec, const SweepTrial& t, nlohmann::json& report) {
@@ -42,7 +51,7 @@ StoredTrial run_trial(const SweepSpec& spec, const SweepTrial& t, nlohmann::json
   row.params = params_json(spec.cells[static_cast<std::size_t>(t.cell)]);
   const auto start = std::chrono::steady_clock::now();
   try {
-    report = experiment::report_json(experiment::run_experiment(t.config, spec.evaluation));
+    report = spec.photo ? photo_report(t.photo) : experiment::report_json(experiment::run_experiment(t.config, spec.evaluation));
     row.status = "ok";
   } catch (const std::exception& e) {
     row.status = "error";
@@ -91,6 +100,7 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const std::string& dir, const S
   nlohmann::json fields = spec.swept_fields;
   store.set_meta("swept_fields", fields.dump());
   store.set_meta("evaluation", nlohmann::json(spec.evaluation.names()).dump());
+  if (spec.photo) store.set_meta("kind", "photo");  // what summarize and check read the trials as
 
   const std::set<std::string> done = store.trial_keys();
   std::vector<const SweepTrial*> pending;

@@ -15,6 +15,7 @@
 #include "granary/core/random.hpp"
 #include "granary/core/yaml_text.hpp"
 #include "granary/studies/sweep.hpp"
+#include "photo_trials.hpp"
 
 namespace granary::studies {
 namespace {
@@ -121,7 +122,8 @@ bool names_pipeline_field(const YAML::Node& overrides, const char* field) {
 // of the built-in default run the native GICP alone unless the overrides name the methods:
 // thousands of trials of all six methods cost the paper's PCL methods' time for little.
 std::string with_overrides(core::MapReader& r, const std::string& experiment_text, bool built_in_default) {
-  YAML::Node base = core::parse_yaml(experiment_text, r.text("experiment", "default"));
+  YAML::Node base = core::parse_yaml(experiment_text, r.text(r.has("photo") ? "photo" : "experiment", "default"));
+  if (!base.IsMap()) base = YAML::Node(YAML::NodeType::Map);
   const YAML::Node overrides = r.has("overrides") ? r.node("overrides") : YAML::Node();
   if (built_in_default && !names_pipeline_field(overrides, "methods")) {
     base["pipeline"]["methods"] = YAML::Load("[gicp_native]");
@@ -292,6 +294,17 @@ std::vector<SweepTrial> SweepSpec::trials() const {
     YAML::Emitter e;
     e << doc;
     const std::string cell_source = source + " (cell " + std::to_string(c) + ": " + cells[c].label() + ")";
+    if (photo) {
+      for (std::uint64_t seed : seeds) {
+        SweepTrial t;
+        t.key = "c" + std::to_string(c) + "-s" + std::to_string(seed);
+        t.cell = static_cast<int>(c);
+        t.seed = seed;
+        t.photo = photo_trial(YAML::Clone(doc), seed, cell_source, photo_base_dir);
+        out.push_back(std::move(t));
+      }
+      continue;
+    }
     experiment::ExperimentConfig config;
     try {
       config = experiment::parse_experiment(e.c_str(), cell_source);
@@ -336,7 +349,8 @@ std::string canonical(const YAML::Node& n) {
 
 std::string SweepSpec::fingerprint() const {
   // The granary that runs the trials is part of what they are: another version may compute other numbers.
-  std::string text = std::string("granary ") + GRANARY_VERSION + "\n" + canonical(YAML::Load(base_yaml));
+  std::string text = std::string("granary ") + GRANARY_VERSION + "\n" + (photo ? "photo " : "") +
+                     canonical(YAML::Load(base_yaml));
   for (const auto& c : cells) text += "\n" + c.label();
   for (auto s : seeds) text += " " + std::to_string(s);
   if (!evaluation.full()) {  // a partial evaluation stores other rows: not resumable into a full one
@@ -352,8 +366,12 @@ SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& sour
   try {
     core::MapReader r(source, root, "");
     spec.name = r.text("name", std::filesystem::path(source).stem().string());
-    const std::string experiment_text = read_experiment_text(r, base_dir);
-    spec.base_yaml = with_overrides(r, experiment_text, r.text("experiment", "default") == "default");
+    spec.photo = r.has("photo");
+    if (spec.photo && r.has("experiment")) r.fail("photo", "expected experiment or photo, not both");
+    if (spec.photo && r.has("evaluation")) r.fail("evaluation", "is a LiDAR study's: a photo trial scores everything");
+    const std::string experiment_text =
+        spec.photo ? read_photo_text(r, base_dir, &spec.photo_base_dir) : read_experiment_text(r, base_dir);
+    spec.base_yaml = with_overrides(r, experiment_text, !spec.photo && r.text("experiment", "default") == "default");
     spec.seeds = read_seeds(r);
     read_cells(r, spec);
     const std::size_t trials = spec.cells.size() * spec.seeds.size();

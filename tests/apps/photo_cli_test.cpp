@@ -45,6 +45,24 @@ TEST_F(CliTest, PhotoTakesTheRigsScansAtTheExtrinsicsOfAFile) {
             2.0 * t["fine"]["eop_error"]["position_rmse_m"].get<double>());
 }
 
+TEST_F(CliTest, APhotoStudySweepsSummarizesAndIsGated) {
+  write("noise.yaml", "name: noise\nphoto: close-range\noverrides:\n  tie_points: {count: 60, check_points: 20}\n"
+                      "seeds: [7]\ngrid:\n  tie_points.pixel_noise_px: [0.25, 1.0]\n");
+  ASSERT_EQ(granary("sweep " + path("noise.yaml") + " --out " + path("study") + " --quiet").exit_code, 0);
+  const Outcome summary = granary("summarize " + path("study"));
+  ASSERT_EQ(summary.exit_code, 0) << summary.err;
+  EXPECT_NE(summary.out.find("photo study 'noise': 2 cells"), std::string::npos) << summary.out;
+  EXPECT_EQ(slurp(dir / "study" / "summary.csv").rfind("cell,params,trials,converged_rate,", 0), 0u);
+  EXPECT_NE(slurp(dir / "study" / "summary.md").find("| check / covariance |"), std::string::npos);
+  write("gate.json", R"({"checks": [{"metric": "gross_recall_min", "value": 1, "tolerance": 0.5,
+                                     "higher_is_better": true},
+                                    {"metric": "fine_total_rmse_px_median", "value": 0.01, "tolerance": 0, "cell": 1}]})");
+  const Outcome gate = granary("check " + path("study") + " --baseline " + path("gate.json"));
+  EXPECT_EQ(gate.exit_code, 1);
+  EXPECT_NE(gate.out.find("REGRESSION cell 1 fine_total_rmse_px_median: "), std::string::npos) << gate.out;
+  EXPECT_NE(gate.out.find("1 of 2 checks pass"), std::string::npos) << gate.out;
+}
+
 TEST_F(CliTest, CheckGatesAPhotoReportOnItsFields) {
   write("small.yaml", "preset: close-range\nseed: 43\ntie_points: {count: 60, check_points: 20}\n");
   ASSERT_EQ(granary("photo " + path("small.yaml") + " --out " + path("out")).exit_code, 0);

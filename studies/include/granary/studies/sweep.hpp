@@ -11,6 +11,7 @@
 
 #include "granary/experiment/evaluation_set.hpp"
 #include "granary/experiment/experiment.hpp"
+#include "granary/photo/photo_experiment.hpp"
 
 namespace granary::studies {
 
@@ -24,7 +25,8 @@ struct SweepTrial {
   std::string key;  // "c<cell>-s<seed>": stable across runs, shards and resumes
   int cell = 0;
   std::uint64_t seed = 0;
-  experiment::ExperimentConfig config;
+  experiment::ExperimentConfig config;  // a LiDAR study's
+  photo::PhotoExperiment photo;         // a photo study's (SweepSpec::photo)
 };
 
 // The most trials (cells x seeds), and so cells or seeds, one study may hold (docs/limits.md):
@@ -49,10 +51,16 @@ struct SweepSpec {
   // `evaluation:`: the metrics each trial computes. Every one by default, so that a spec written
   // before the field keeps its numbers, its summary columns and its fingerprint.
   experiment::EvaluationSet evaluation;
+
+  // `photo:` instead of `experiment:`: the trials are `granary photo` runs of a preset or a photo
+  // experiment file, whose relative paths are from photo_base_dir.
+  bool photo = false;
+  std::string photo_base_dir;
 };
 
 // Throws ConfigError naming the spec file and the field. `experiment:` is "default" (the built-in
-// experiment) or a path relative to the spec file.
+// experiment) or a path relative to the spec file; `photo:` is close-range, uav or a photo
+// experiment file relative to the spec file.
 SweepSpec load_sweep_spec(const std::string& path);
 SweepSpec parse_sweep_spec(const std::string& yaml_text, const std::string& source_name, const std::string& base_dir);
 
