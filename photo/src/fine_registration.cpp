@@ -13,14 +13,20 @@
 namespace granary::photo {
 namespace {
 
+// The reduced camera system is dense (every image shares the interior block) and small for a
+// network of up to a few hundred images: Ceres' dense Schur complement suits it; beyond, the
+// sparse one.
+constexpr std::size_t kMaxImagesForDenseSchur = 200;
+
 AdjustmentSize adjust(const Network& net, const std::vector<LocalPlane>& planes, const std::vector<Removal>& removed,
-                      const FineSettings& s, NetworkEstimate* e) {
+                      const FineSettings& s, int max_iterations, NetworkEstimate* e) {
   ceres::Problem problem;
   AdjustmentSize a = add_fine_residuals(net, planes, removed, s, e, &problem);
   a.unknowns = problem.NumParameters();
   ceres::Solver::Options options;
-  options.linear_solver_type = ceres::SPARSE_SCHUR;
-  options.max_num_iterations = s.max_iterations;
+  options.linear_solver_type =
+      e->cameras.eops.size() <= kMaxImagesForDenseSchur ? ceres::DENSE_SCHUR : ceres::SPARSE_SCHUR;
+  options.max_num_iterations = max_iterations;
   options.function_tolerance = 1e-14;
   options.gradient_tolerance = 1e-14;
   options.parameter_tolerance = 1e-13;
@@ -173,7 +179,9 @@ FineResult fine_registration(const Network& net, const CloudPlanes& cloud, const
     planes_adjusted = planes;
     failed_adjusted = failed;
     const std::vector<Eigen::Vector3d> before = e.points_m;
-    const AdjustmentSize a = adjust(net, planes, result.removed, s, &e);
+    const bool first_of_several = result.rounds == 0 && s.max_rounds > 1;
+    const AdjustmentSize a =
+        adjust(net, planes, result.removed, s, first_of_several ? s.first_round_iterations : s.max_iterations, &e);
     result.solver_iterations += a.iterations;
     int coordinates = 0;
     const auto kept_before = std::count(result.removed.begin(), result.removed.end(), Removal::kKept);

@@ -4,6 +4,7 @@
 
 #include "granary/photo/photo_experiment.hpp"
 #include "granary/photo/photo_report.hpp"
+#include "granary/photo/reference_cloud.hpp"
 #include "granary/scenes/scene_spec.hpp"
 #include "granary/scenes/scene_yaml.hpp"
 
@@ -44,6 +45,28 @@ TEST(FineRegistration, NoiseFreeWithTheRightModelRecoversTheTrueOrientations) {
   EXPECT_LT(errors.position_max_m, 1e-6);
   EXPECT_LT(errors.attitude_max_rad, 1e-6);
   EXPECT_GT(pose_errors(out.network, out.coarse.cameras).position_max_m, 1e-3);  // it had work to do
+}
+
+// Round 0's step limit holds when later rounds follow, and a lone round is never cut short.
+TEST(FineRegistration, TheFirstRoundsStepLimitAppliesOnlyWhenRoundsFollow) {
+  const PhotoExperiment e = small_close_range(22);
+  const sim::RayCaster caster(warehouse());
+  const Network net = simulate_network(e.network, caster, warehouse());
+  const CloudPlanes cloud(simulate_reference_scan(e.scan, caster));
+  const NetworkEstimate start = coarse_start(net, e.coarse);
+  const auto run = [&](int rounds, int first_round_iterations) {
+    FineSettings f = e.fine;
+    f.max_rounds = rounds;
+    f.first_round_iterations = first_round_iterations;
+    return fine_registration(net, cloud, start, f);
+  };
+  const FineResult lone_limited = run(1, 1), lone = run(1, 100);
+  EXPECT_GT(lone.solver_iterations, 1);
+  EXPECT_EQ(lone_limited.solver_iterations, lone.solver_iterations);
+  EXPECT_EQ(pose_errors(net, lone_limited.estimate.cameras).position_max_m,
+            pose_errors(net, lone.estimate.cameras).position_max_m);
+  const FineResult limited = run(2, 1), unlimited = run(2, 100);
+  EXPECT_NE(limited.solver_iterations, unlimited.solver_iterations);
 }
 
 TEST(FineRegistration, InjectedGrossTiePointsAreRemovedWithPrecisionAndRecall) {

@@ -26,6 +26,10 @@ struct FineSettings {
   double distance_stop_m = 0.0;        // stop when the mean tie-point-to-plane distance is below it
   int max_rounds = 10;
   int max_iterations = 100;  // of each bundle adjustment
+  // Round 0's adjustment starts from the coarse start with the gross mismatches still in, and
+  // under the robust loss its last steps creep (a linear tail, docs/benchmarks.md); the residual
+  // test after it needs the network near, not at, its minimum, and round 1 adjusts again.
+  int first_round_iterations = 10;
   int threads = 1;
 };
 
