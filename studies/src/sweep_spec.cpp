@@ -122,8 +122,10 @@ bool names_pipeline_field(const YAML::Node& overrides, const char* field) {
 // of the built-in default run the native GICP alone unless the overrides name the methods:
 // thousands of trials of all six methods cost the paper's PCL methods' time for little.
 std::string with_overrides(core::MapReader& r, const std::string& experiment_text, bool built_in_default) {
-  YAML::Node base = core::parse_yaml(experiment_text, r.text(r.has("photo") ? "photo" : "experiment", "default"));
-  if (!base.IsMap()) base = YAML::Node(YAML::NodeType::Map);
+  const std::string kind = r.has("photo") ? "photo" : "experiment";
+  YAML::Node base = core::parse_yaml(experiment_text, r.text(kind, "default"));
+  if (base.IsNull()) base = YAML::Node(YAML::NodeType::Map);  // an empty file: every default
+  if (!base.IsMap()) r.fail(kind, "expected a file holding a map of " + kind + " fields");
   const YAML::Node overrides = r.has("overrides") ? r.node("overrides") : YAML::Node();
   if (built_in_default && !names_pipeline_field(overrides, "methods")) {
     base["pipeline"]["methods"] = YAML::Load("[gicp_native]");

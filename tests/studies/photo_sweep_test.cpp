@@ -62,6 +62,12 @@ TEST(PhotoSweepTest, ASpecMixingTheKindsOrNamingABadFieldIsRefused) {
             "spec.yaml:2: evaluation: is a LiDAR study's: a photo trial scores everything");
   EXPECT_EQ(error_of("photo: drone.yaml\n"),
             "spec.yaml:1: photo: expected close-range, uav or a readable photo experiment file, got 'drone.yaml'");
+  testing::ScratchDir scratch("photo_sweep_list");
+  std::ofstream(scratch.file("list.yaml")) << "[1, 2]\n";
+  EXPECT_EQ(testing::config_error_of([&] { parse_sweep_spec("photo: list.yaml\n", "spec.yaml", scratch.dir()); }),
+            "spec.yaml:1: photo: expected a file holding a map of photo fields");
+  EXPECT_EQ(testing::config_error_of([&] { parse_sweep_spec("experiment: list.yaml\n", "spec.yaml", scratch.dir()); }),
+            "spec.yaml:1: experiment: expected a file holding a map of experiment fields");
   EXPECT_EQ(error_of("photo: uav\ngrid:\n  tie_points.gross_fraction: [0.1, 0.7]\n"),
             "spec.yaml (cell 1: tie_points.gross_fraction=0.7): tie_points.gross_fraction: expected a fraction in "
             "[0, 0.49], got '0.7'");
