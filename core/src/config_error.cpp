@@ -14,11 +14,18 @@ ConfigError::ConfigError(const std::string& file_, int line_, const std::string&
       message(message_) {}
 
 std::string read_text_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, 0, "", "cannot open the " + what);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  // Read in pieces up to the limit: a path to a device or an endless pipe would otherwise read
+  // for ever.
+  std::string text;
+  char piece[65536];
+  while (in.read(piece, sizeof piece) || in.gcount() > 0) {
+    text.append(piece, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxTextFileBytes)
+      throw ConfigError(path, 0, "", what + " larger than " + std::to_string(kMaxTextFileBytes >> 20) + " MiB (docs/limits.md)");
+  }
+  return text;
 }
 
 }  // namespace granary::core

@@ -14,12 +14,9 @@ std::string read_photo_text(core::MapReader& r, const std::string& base_dir, std
   *photo_base_dir = base_dir;
   if (photo == "close-range" || photo == "uav") return "preset: " + photo + "\n";
   const std::filesystem::path path = std::filesystem::path(base_dir) / photo;
-  std::ifstream in(path);
-  if (!in) r.fail("photo", "expected close-range, uav or a readable photo experiment file, got '" + photo + "'");
+  if (!std::ifstream(path)) r.fail("photo", "expected close-range, uav or a readable photo experiment file, got '" + photo + "'");
   *photo_base_dir = path.parent_path().string();
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return core::read_text_file(path.string(), "photo experiment file");
 }
 
 // The seed goes into the file before it is read, so that every setting derived from it follows,

@@ -107,11 +107,9 @@ YAML::Node load_spec_root(const std::string& yaml_text, const std::string& sourc
 std::string read_experiment_text(core::MapReader& r, const std::string& base_dir) {
   const std::string experiment = r.text("experiment", "default");
   if (experiment == "default") return experiment::default_experiment_yaml();
-  std::ifstream in(std::filesystem::path(base_dir) / experiment);
-  if (!in) r.fail("experiment", "expected 'default' or a readable experiment file, got '" + experiment + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  const std::filesystem::path path = std::filesystem::path(base_dir) / experiment;
+  if (!std::ifstream(path)) r.fail("experiment", "expected 'default' or a readable experiment file, got '" + experiment + "'");
+  return core::read_text_file(path.string(), "experiment file");
 }
 
 bool names_pipeline_field(const YAML::Node& overrides, const char* field) {

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "../config_error_of.hpp"
+#include "../temp_path.hpp"
 
 namespace granary::core {
 namespace {
@@ -16,6 +19,20 @@ TEST(ConfigErrorTest, NamesFileLineAndField) {
   EXPECT_STREQ(e.what(), "rig.yaml:7: sensors.top.rate_hz: expected a positive number, got '-1'");
   EXPECT_EQ(e.line, 7);
   EXPECT_STREQ(ConfigError("a.yaml", 0, "", "cannot open the file").what(), "a.yaml: cannot open the file");
+}
+
+// A text file is read whole, but not without end: a device or an endless pipe is refused.
+TEST(ConfigErrorTest, ATextFileIsReadWholeUpToItsLimit) {
+  const std::string path = testing::unique_temp_path("text", ".yaml").string();
+  std::ofstream(path) << "a: 1\nb: [2, 3]\n";
+  EXPECT_EQ(read_text_file(path, "experiment"), "a: 1\nb: [2, 3]\n");
+  std::filesystem::remove(path);
+  try {
+    read_text_file("/dev/zero", "experiment");
+    ADD_FAILURE() << "an endless file was read";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "/dev/zero: experiment larger than 64 MiB (docs/limits.md)");
+  }
 }
 
 TEST(MapReaderTest, ReadsNumbersWithinTheirRangeAndFallsBackWhenAbsent) {

@@ -16,7 +16,7 @@ endfunction()
 
 granary_fuzz_target(fuzz_experiment granary_experiment fuzz_experiment.cpp)
 granary_fuzz_target(fuzz_sweep granary_studies fuzz_sweep.cpp)
-granary_fuzz_target(fuzz_extrinsics granary_core fuzz_extrinsics.cpp)
+granary_fuzz_target(fuzz_extrinsics granary_scenes fuzz_extrinsics.cpp)
 foreach(format pcd ply)
   granary_fuzz_target(fuzz_cloud_${format} granary_scenes fuzz_cloud.cpp)
   target_compile_definitions(fuzz_cloud_${format} PRIVATE GRANARY_FUZZ_EXTENSION=".${format}")

@@ -2,6 +2,7 @@
 // line on stderr and exits with code 2. One type for every layer.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -18,7 +19,11 @@ class ConfigError : public std::runtime_error {
   std::string message;
 };
 
-// The whole text of a file; throws ConfigError "PATH: cannot open the <what>".
+// The largest configuration or extrinsics file read (docs/limits.md).
+constexpr std::size_t kMaxTextFileBytes = std::size_t{64} << 20;
+
+// The whole text of a file; throws ConfigError "PATH: cannot open the <what>", and for more than
+// kMaxTextFileBytes "PATH: <what> larger than 64 MiB (docs/limits.md)".
 std::string read_text_file(const std::string& path, const std::string& what);
 
 }  // namespace granary::core
