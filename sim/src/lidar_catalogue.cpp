@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "granary/core/config_error.hpp"
 #include "granary/core/pose.hpp"
 #include "granary/core/yaml_text.hpp"
 #include "granary/scenes/semantic_class.hpp"
@@ -218,11 +219,8 @@ LidarModel load_lidar_model(const std::string& path) {
     m.validate();
     return m;
   }
-  std::ifstream in(path);
-  if (!in) throw core::ConfigError(path, 0, "", "expected a readable LiDAR model file");
-  std::stringstream text;
-  text << in.rdbuf();
-  const YAML::Node root = core::parse_yaml(text.str(), path);
+  if (!std::ifstream(path)) throw core::ConfigError(path, 0, "", "expected a readable LiDAR model file");
+  const YAML::Node root = core::parse_yaml(core::read_text_file(path, "LiDAR model file"), path);
   try {
     core::MapReader f(path, root, "");
     const std::string name = f.text("name", stem);
