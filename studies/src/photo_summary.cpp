@@ -14,18 +14,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// The number at a dotted path of a photo report; NaN when absent.
-double at(const nlohmann::json& report, const std::string& path) {
-  const nlohmann::json* j = &report;
-  std::stringstream s(path);
-  for (std::string key; std::getline(s, key, '.');) {
-    if (!j->is_object() || !j->contains(key)) return kNaN;
-    j = &(*j)[key];
-  }
-  if (j->is_boolean()) return j->get<bool>() ? 1.0 : 0.0;
-  return j->is_number() ? j->get<double>() : kNaN;
-}
-
 struct Samples {
   std::vector<double> coarse_px, fine_px, check_m, eop_m, eop_deg;
   double check_sq = 0.0, predicted_sq = 0.0, converged = 0.0;
@@ -56,6 +44,17 @@ const Column kColumns[] = {
 
 }  // namespace
 
+double photo_report_number(const nlohmann::json& report, const std::string& dotted_path) {
+  const nlohmann::json* j = &report;
+  std::stringstream s(dotted_path);
+  for (std::string key; std::getline(s, key, '.');) {
+    if (!j->is_object() || !j->contains(key)) return kNaN;
+    j = &(*j)[key];
+  }
+  if (j->is_boolean()) return j->get<bool>() ? 1.0 : 0.0;
+  return j->is_number() ? j->get<double>() : kNaN;
+}
+
 bool is_photo_store(const ResultsStore& store) { return store.meta("kind") == "photo"; }
 
 std::vector<PhotoCellSummary> photo_summary(const ResultsStore& store) {
@@ -66,18 +65,20 @@ std::vector<PhotoCellSummary> photo_summary(const ResultsStore& store) {
   for (const auto& [cell, report] : store.reports()) {
     Samples& s = cells[cell];
     ++s.trials;
-    s.coarse_px.push_back(at(report, "coarse.total_xyz_px.rmse"));
-    s.fine_px.push_back(at(report, "fine.total_xyz_px.rmse"));
-    s.check_m.push_back(at(report, "fine.check_rmse_m"));
-    s.eop_m.push_back(at(report, "fine.eop_error.position_rmse_m"));
-    s.eop_deg.push_back(at(report, "fine.eop_error.attitude_rmse_deg"));
-    s.check_sq += std::pow(at(report, "fine.check_rmse_m"), 2);
-    s.predicted_sq += std::pow(at(report, "fine.check_predicted_rmse_m"), 2);
-    s.converged += at(report, "fine.converged");
+    s.coarse_px.push_back(photo_report_number(report, "coarse.total_xyz_px.rmse"));
+    s.fine_px.push_back(photo_report_number(report, "fine.total_xyz_px.rmse"));
+    s.check_m.push_back(photo_report_number(report, "fine.check_rmse_m"));
+    s.eop_m.push_back(photo_report_number(report, "fine.eop_error.position_rmse_m"));
+    s.eop_deg.push_back(photo_report_number(report, "fine.eop_error.attitude_rmse_deg"));
+    s.check_sq += std::pow(photo_report_number(report, "fine.check_rmse_m"), 2);
+    s.predicted_sq += std::pow(photo_report_number(report, "fine.check_predicted_rmse_m"), 2);
+    s.converged += photo_report_number(report, "fine.converged");
     // A trial without injected (or without removed) gross points has no defined rate: it does
     // not lower the minimum.
-    if (at(report, "gross_errors.removed") > 0) s.precision_min = std::min(s.precision_min, at(report, "gross_errors.precision"));
-    if (at(report, "gross_errors.injected") > 0) s.recall_min = std::min(s.recall_min, at(report, "gross_errors.recall"));
+    if (photo_report_number(report, "gross_errors.removed") > 0)
+      s.precision_min = std::min(s.precision_min, photo_report_number(report, "gross_errors.precision"));
+    if (photo_report_number(report, "gross_errors.injected") > 0)
+      s.recall_min = std::min(s.recall_min, photo_report_number(report, "gross_errors.recall"));
   }
   std::vector<PhotoCellSummary> rows;
   for (const auto& [cell, s] : cells) {

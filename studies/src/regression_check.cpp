@@ -63,15 +63,12 @@ void check_photo_report(const nlohmann::json& report, const std::string& file, c
     if (!c.sensor.empty())
       throw core::ConfigError(file, 0, c.sensor + " " + c.method,
                               "a photo report has no sensors or methods: name its field by path alone");
-    const nlohmann::json* field = &report;
-    std::stringstream path(c.metric);
-    for (std::string key; field != nullptr && std::getline(path, key, '.');)
-      field = field->is_object() && field->contains(key) ? &(*field)[key] : nullptr;
-    if (field == nullptr || !(field->is_number() || field->is_boolean())) {
+    const double value = photo_report_number(report, c.metric);
+    if (std::isnan(value)) {
       out.push_back({c.metric, NAN, c.value, c.tolerance, c.metric + ": missing from the report, or not a number"});
       continue;
     }
-    compare(c, c.metric, number_of(*field), out);
+    compare(c, c.metric, value, out);
   }
 }
 

@@ -3,6 +3,7 @@
 // image-space figure, the fine total RMSE in pixels.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct PhotoCellSummary {
   double eop_position_median_m = 0.0, eop_attitude_median_deg = 0.0;
   double gross_precision_min = 0.0, gross_recall_min = 0.0;
 };
+
+// The number at a dotted path of a photo report ("fine.total_xyz_px.rmse"; a boolean is 0 or 1);
+// NaN when the path is missing or does not end at a number.
+double photo_report_number(const nlohmann::json& report, const std::string& dotted_path);
 
 // The store's photo trials (meta kind = photo), in cell order; empty for a LiDAR study.
 std::vector<PhotoCellSummary> photo_summary(const ResultsStore& store);
