@@ -7,6 +7,7 @@
 #include "granary/core/extrinsics.hpp"
 #include "granary/core/pose.hpp"
 #include "granary/core/yaml_text.hpp"
+#include "granary/scenes/scene_spec.hpp"
 
 namespace granary::photo {
 namespace {
@@ -99,6 +100,16 @@ void read_reference(core::MapReader& top, const std::string& base_dir, PhotoExpe
   r.reject_unknown();
 }
 
+// A scene given as a relative file path (a scene YAML or a mesh: it has an extension or a
+// directory) is read from BASE_DIR, the photo file's directory, as the rig's extrinsics are;
+// a preset's name stays a name.
+std::string scene_argument(const std::string& value, const std::string& base_dir) {
+  const std::filesystem::path path(value);
+  if (base_dir.empty() || scenes::preset_yaml(value) || !path.is_relative()) return value;
+  if (!path.has_extension() && !path.has_parent_path()) return value;
+  return (std::filesystem::path(base_dir) / path).string();
+}
+
 }  // namespace
 
 PhotoExperiment photo_experiment_from_yaml(const std::string& yaml_text, const std::string& source) {
@@ -114,7 +125,7 @@ PhotoExperiment photo_experiment_from_yaml(const std::string& yaml_text, const s
     top.fail("preset", "expected close-range or uav, got '" + preset + "'");
   const auto seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0));
   PhotoExperiment e = photo_experiment(preset == "uav" ? NetworkPreset::kUav : NetworkPreset::kCloseRange, seed);
-  e.scene = top.text("scene", e.scene);
+  if (top.has("scene")) e.scene = scene_argument(top.text("scene", e.scene), base_dir);
   read_network(top, &e.network);
   read_tie_points(top, &e.network);
   read_reference(top, base_dir, &e);

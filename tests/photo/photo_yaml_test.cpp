@@ -39,6 +39,15 @@ TEST(PhotoYaml, InvalidInputNamesFileLineAndField) {
   EXPECT_NE(error_of("network: {image_cnt: 3}\n").find("network.image_cnt"), std::string::npos);
 }
 
+TEST(PhotoYaml, ASceneFileIsReadFromThePhotoFilesDirectory) {
+  const std::string file = "/data/hall/p.yaml";
+  EXPECT_EQ(photo_experiment_from_yaml("scene: hall.yaml\n", file).scene, "/data/hall/hall.yaml");
+  EXPECT_EQ(photo_experiment_from_yaml("scene: meshes/hall.obj\n", file).scene, "/data/hall/meshes/hall.obj");
+  EXPECT_EQ(photo_experiment_from_yaml("scene: /abs/hall.ply\n", file).scene, "/abs/hall.ply");
+  EXPECT_EQ(photo_experiment_from_yaml("scene: silo\n", file).scene, "silo");  // a preset's name
+  EXPECT_EQ(photo_experiment_from_yaml("scene: hall.yaml\n", "p.yaml").scene, "hall.yaml");  // beside, in the cwd
+}
+
 TEST(PhotoYaml, TheRigReferenceIsReadWithItsStationsAndExtrinsics) {
   const std::filesystem::path dir = testing::unique_temp_path("photo_rig");
   std::filesystem::create_directories(dir);
