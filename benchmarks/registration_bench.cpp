@@ -9,6 +9,8 @@
 #include "granary/core/pose.hpp"
 #include "granary/experiment/experiment.hpp"
 #include "granary/experiment/experiment_runner.hpp"
+#include "granary/registration/native_engine.hpp"
+#include "granary/registration/neighbour_grid.hpp"
 #include "granary/registration/preprocess.hpp"
 #include "granary/scenes/scene_spec.hpp"
 #include "granary/sim/embree_scene.hpp"
@@ -112,7 +114,32 @@ void BM_Register(benchmark::State& state, Method method, const std::string& name
   state.counters["raw_points"] = static_cast<double>(pair.raw_points);
 }
 
+// The k nearest of every source point (k 50, gicp_native's default): NeighbourGrid against the
+// k-d tree it falls back to, one thread. state.range(0): 1 for the grid, 0 for the tree.
+void BM_AllNearest(benchmark::State& state, const std::string& name) {
+  const registration::Points points = registration::to_points(*bench_pairs().at(name).source);
+  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
+  const registration::KdTree tree(points);
+  constexpr std::size_t k = 50;
+  std::size_t sum = 0;
+  for (auto _ : state) {
+    if (state.range(0) == 1) {
+      const registration::NeighbourGrid grid(points, tree, k);
+      grid.for_each_point([&](std::size_t, const registration::NeighbourGrid::Nearest& nearest) { sum += nearest(k).back(); });
+    } else {
+      for (const Eigen::Vector3d& p : points) sum += tree.nearest_k(p, k).back();
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["points"] = static_cast<double>(points.size());
+  state.counters["per_point_us"] = benchmark::Counter(static_cast<double>(points.size()) * state.iterations(),
+                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 }  // namespace
+
+BENCHMARK_CAPTURE(BM_AllNearest, front, std::string("front"))->ArgName("grid")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AllNearest, os1_64, std::string("os1_64"))->ArgName("grid")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 #define GRANARY_REGISTER_BENCH(method, tag, pair)                                  \
   BENCHMARK_CAPTURE(BM_Register, tag##_##pair, Method::method, std::string(#pair)) \

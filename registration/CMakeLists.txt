@@ -9,6 +9,7 @@ add_library(granary_registration
   src/gicp.cpp
   src/se3.cpp
   src/kdtree.cpp
+  src/neighbour_grid.cpp
   src/native_settings.cpp
   src/point_covariances.cpp
   src/native_engine.cpp

@@ -63,6 +63,7 @@ granary_test_binary(registration_tests granary_registration
   registration/convergence_test.cpp
   registration/native_engine_test.cpp
   registration/point_covariances_test.cpp
+  registration/neighbour_grid_test.cpp
   registration/pipeline_test.cpp
   registration/topology_test.cpp
   registration/openmp_single_thread_test.cpp)

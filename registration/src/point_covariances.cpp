@@ -1,10 +1,9 @@
 #include "granary/registration/point_covariances.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+
+#include "granary/registration/neighbour_grid.hpp"
 
 namespace granary::registration {
 namespace {
@@ -24,9 +23,10 @@ Moments moments_of(const Points& points, const std::vector<std::size_t>& near) {
 
 // The neighbourhood's scatter matrix (its scale does not matter: the plane is rebuilt from the
 // eigenvectors alone).
-Eigen::Matrix3d neighbourhood_covariance(const Points& points, const KdTree& tree, std::size_t i, int k,
-                                         const NativeSettings& settings, std::size_t& count) {
-  std::vector<std::size_t> near = tree.nearest_k(points[i], static_cast<std::size_t>(k));
+Eigen::Matrix3d neighbourhood_covariance(const Points& points, const KdTree& tree, std::size_t i,
+                                         const NeighbourGrid::Nearest& nearest, int k, const NativeSettings& settings,
+                                         std::size_t& count) {
+  std::vector<std::size_t> near = nearest(static_cast<std::size_t>(k));
   if (settings.neighbourhood == CovarianceNeighbourhood::kRadius) {
     std::vector<std::size_t> ball = tree.within(points[i], settings.covariance_radius_m);
     if (ball.size() > near.size()) near = std::move(ball);
@@ -42,7 +42,7 @@ Eigen::Matrix3d neighbourhood_covariance(const Points& points, const KdTree& tre
     if (eigen.eigenvalues()[1] >= min_span_sq * static_cast<double>(near.size())) break;
     const std::size_t want = static_cast<std::size_t>(std::min(grown, settings.covariance_max_k));
     if (want <= near.size()) break;
-    near = tree.nearest_k(points[i], want);
+    near = nearest(want);
     if (near.size() <= count) break;  // the cloud has no more points
     count = near.size();
     m = moments_of(points, near);
@@ -56,20 +56,19 @@ SurfaceModel estimate_surfaces(const Points& points, const KdTree& tree, int k, 
   SurfaceModel model;
   model.covariances.assign(points.size(), Eigen::Matrix3d::Identity());
   model.normals.assign(points.size(), Eigen::Vector3d::Zero());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 64), [&](const auto& range) {
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      std::size_t count = 0;
-      const Eigen::Matrix3d covariance = neighbourhood_covariance(points, tree, i, k, settings, count);
-      if (count < 3) continue;
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-      eigen.computeDirect(covariance);
-      const Eigen::Vector3d lambda = eigen.eigenvalues();                   // ascending
-      if (lambda[0] > settings.max_normal_ambiguity * lambda[1]) continue;  // no clear normal: stays I
-      const Eigen::Matrix3d U = eigen.eigenvectors();                       // U.col(0) is the normal
-      const Eigen::Vector3d plane(settings.plane_epsilon, 1.0, 1.0);
-      model.covariances[i] = U * plane.asDiagonal() * U.transpose();
-      model.normals[i] = U.col(0).normalized();
-    }
+  const NeighbourGrid grid(points, tree, static_cast<std::size_t>(std::max(k, 1)));
+  grid.for_each_point([&](std::size_t i, const NeighbourGrid::Nearest& nearest) {
+    std::size_t count = 0;
+    const Eigen::Matrix3d covariance = neighbourhood_covariance(points, tree, i, nearest, k, settings, count);
+    if (count < 3) return;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(covariance);
+    const Eigen::Vector3d lambda = eigen.eigenvalues();                   // ascending
+    if (lambda[0] > settings.max_normal_ambiguity * lambda[1]) return;  // no clear normal: stays I
+    const Eigen::Matrix3d U = eigen.eigenvectors();                       // U.col(0) is the normal
+    const Eigen::Vector3d plane(settings.plane_epsilon, 1.0, 1.0);
+    model.covariances[i] = U * plane.asDiagonal() * U.transpose();
+    model.normals[i] = U.col(0).normalized();
   });
   return model;
 }
