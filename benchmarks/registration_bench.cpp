@@ -10,6 +10,7 @@
 #include "granary/experiment/experiment.hpp"
 #include "granary/experiment/experiment_runner.hpp"
 #include "granary/registration/native_engine.hpp"
+#include "granary/registration/nearest_by_hint.hpp"
 #include "granary/registration/neighbour_grid.hpp"
 #include "granary/registration/preprocess.hpp"
 #include "granary/scenes/scene_spec.hpp"
@@ -132,12 +133,47 @@ void BM_AllNearest(benchmark::State& state, const std::string& name) {
     benchmark::DoNotOptimize(sum);
   }
   state.counters["points"] = static_cast<double>(points.size());
-  state.counters["per_point_us"] = benchmark::Counter(static_cast<double>(points.size()) * state.iterations(),
+  state.counters["s_per_point"] = benchmark::Counter(static_cast<double>(points.size()) * state.iterations(),
+                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// The nearest target point of every source point at the truth, the hints being the answers at a
+// pose 1 cm and 0.05 deg away (an iteration before): NearestByHint against the k-d tree alone,
+// one thread. state.range(0): 1 with the hints, 0 the tree.
+void BM_NearestOfMoved(benchmark::State& state, const std::string& name) {
+  const BenchPair& pair = bench_pairs().at(name);
+  const registration::Points source = registration::to_points(*pair.source);
+  const registration::Points target = registration::to_points(*pair.target);
+  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
+  const registration::KdTree tree(target);
+  const registration::NearestByHint by_hint(target, tree);
+  const Eigen::Isometry3d T_before =
+      pair.T_target_source_gt * core::make_pose({0.01, 0.0, 0.0}, {0.0, 0.0, core::deg_to_rad(0.05)});
+  std::vector<std::size_t> hints(source.size());
+  double m2 = 0.0;
+  for (std::size_t i = 0; i < source.size(); ++i) tree.nearest(T_before * source[i], hints[i], m2);
+  std::size_t sum = 0;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < source.size(); ++i) {
+      std::size_t j = 0;
+      const Eigen::Vector3d q = pair.T_target_source_gt * source[i];
+      if (state.range(0) == 1) {
+        by_hint.nearest(q, hints[i], j, m2);
+      } else {
+        tree.nearest(q, j, m2);
+      }
+      sum += j;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["s_per_point"] = benchmark::Counter(static_cast<double>(source.size()) * state.iterations(),
                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_NearestOfMoved, front, std::string("front"))->ArgName("hint")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_NearestOfMoved, os1_64, std::string("os1_64"))->ArgName("hint")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_AllNearest, front, std::string("front"))->ArgName("grid")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_AllNearest, os1_64, std::string("os1_64"))->ArgName("grid")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 

@@ -10,6 +10,7 @@ add_library(granary_registration
   src/se3.cpp
   src/kdtree.cpp
   src/neighbour_grid.cpp
+  src/nearest_by_hint.cpp
   src/native_settings.cpp
   src/point_covariances.cpp
   src/native_engine.cpp

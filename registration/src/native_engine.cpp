@@ -12,6 +12,7 @@
 
 #include "chunked_sum.hpp"
 #include "granary/registration/native_factors.hpp"
+#include "granary/registration/nearest_by_hint.hpp"
 #include "granary/registration/point_covariances.hpp"
 
 namespace granary::registration {
@@ -26,7 +27,13 @@ struct Correspondence {
 
 struct Problem {
   Problem(NativeObjective objective_, const Points& source_, const Points& target_, const RegistrationSettings& s)
-      : objective(objective_), source(source_), target(target_), settings(s), target_tree(target_) {
+      : objective(objective_),
+        source(source_),
+        target(target_),
+        settings(s),
+        target_tree(target_),
+        target_nearest(target_, target_tree),
+        hints(source_.size(), NearestByHint::kNoHint) {
     const int gicp_k = s.native.covariance_k > 0 ? s.native.covariance_k : s.gicp_covariance_k;
     const int k = objective == NativeObjective::kGicp ? gicp_k : s.normal_k;
     target_surfaces = estimate_surfaces(target, target_tree, k, s.native);
@@ -42,6 +49,10 @@ struct Problem {
   bool reciprocal = false;
   RobustKernel kernel = RobustKernel::kNone;  // the stage's: none first, then the settings' (align_native)
   KdTree target_tree;
+  NearestByHint target_nearest;
+  // Each source point's last nearest target point, where its next search starts: written by
+  // the point's own correspondence only, so the same whatever the thread count.
+  mutable std::vector<std::size_t> hints;
   std::unique_ptr<KdTree> source_tree;
   SurfaceModel source_surfaces;
   SurfaceModel target_surfaces;
@@ -91,7 +102,9 @@ Correspondence correspondence_of(const Problem& pb, const Eigen::Isometry3d& T, 
   std::size_t j = 0;
   double sq_m2 = 0.0;
   const double max_m = pb.settings.max_correspondence_distance_m;
-  if (!pb.target_tree.nearest(T * pb.source[i], j, sq_m2) || sq_m2 > max_m * max_m) return c;
+  if (!pb.target_nearest.nearest(T * pb.source[i], pb.hints[i], j, sq_m2)) return c;
+  pb.hints[i] = j;
+  if (sq_m2 > max_m * max_m) return c;
   if (pb.reciprocal) {
     std::size_t back = 0;
     if (!pb.source_tree->nearest(T.inverse() * pb.target[j], back, sq_m2) || back != i) return c;

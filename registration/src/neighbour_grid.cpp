@@ -171,7 +171,7 @@ std::vector<std::size_t> NeighbourGrid::Nearest::operator()(std::size_t k) const
   if (squared_m2_->size() >= k) {
     // Every candidate closer than the margin is kept, so when k of them are, the k nearest of
     // the block are among them.
-    const double margin = last_kth_m2_ > 0.0 ? 1.5 * last_kth_m2_ : std::numeric_limits<double>::infinity();
+    const double margin = last_kth_m2_ > 0.0 ? 1.3 * last_kth_m2_ : std::numeric_limits<double>::infinity();
     gather(margin, k);
     std::vector<Candidate>& c = candidates_;
     const auto kth = c.begin() + static_cast<std::ptrdiff_t>(k - 1);

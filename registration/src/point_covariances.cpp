@@ -13,11 +13,29 @@ struct Moments {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
 };
 
-Moments moments_of(const Points& points, const std::vector<std::size_t>& near) {
+// One pass over the neighbours, in coordinates relative to the point whose neighbourhood it is
+// (ORIGIN): they are small there, so the sums of squares lose nothing to the cloud's offset from
+// the world's origin, as they would in world coordinates.
+Moments moments_of(const Points& points, const std::vector<std::size_t>& near, const Eigen::Vector3d& origin) {
+  double sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  for (std::size_t j : near) {
+    const double x = points[j].x() - origin.x(), y = points[j].y() - origin.y(), z = points[j].z() - origin.z();
+    sx += x;
+    sy += y;
+    sz += z;
+    xx += x * x;
+    xy += x * y;
+    xz += x * z;
+    yy += y * y;
+    yz += y * z;
+    zz += z * z;
+  }
+  const double n = static_cast<double>(near.size());
+  const Eigen::Vector3d mean(sx / n, sy / n, sz / n);
   Moments m;
-  for (std::size_t j : near) m.mean += points[j];
-  m.mean /= static_cast<double>(near.size());
-  for (std::size_t j : near) m.covariance += (points[j] - m.mean) * (points[j] - m.mean).transpose();
+  m.mean = origin + mean;
+  m.covariance << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  m.covariance -= n * mean * mean.transpose();
   return m;  // the scatter: n times the covariance
 }
 
@@ -33,7 +51,7 @@ Eigen::Matrix3d neighbourhood_covariance(const Points& points, const KdTree& tre
   }
   count = near.size();
   if (near.size() < 3) return Eigen::Matrix3d::Identity();
-  Moments m = moments_of(points, near);
+  Moments m = moments_of(points, near, points[i]);
   if (settings.neighbourhood != CovarianceNeighbourhood::kSpanning) return m.covariance;
   const double min_span_sq = settings.covariance_min_span_m * settings.covariance_min_span_m;
   for (int grown = 2 * k; grown <= 2 * settings.covariance_max_k; grown *= 2) {
@@ -45,7 +63,7 @@ Eigen::Matrix3d neighbourhood_covariance(const Points& points, const KdTree& tre
     near = nearest(want);
     if (near.size() <= count) break;  // the cloud has no more points
     count = near.size();
-    m = moments_of(points, near);
+    m = moments_of(points, near, points[i]);
   }
   return m.covariance;
 }
