@@ -14,6 +14,7 @@ add_library(granary_registration
   src/native_settings.cpp
   src/point_covariances.cpp
   src/native_engine.cpp
+  src/native_model.cpp
   src/overlap.cpp
   src/topology.cpp
   src/pipeline.cpp

@@ -65,6 +65,7 @@ granary_test_binary(registration_tests granary_registration
   registration/point_covariances_test.cpp
   registration/neighbour_grid_test.cpp
   registration/nearest_by_hint_test.cpp
+  registration/native_model_test.cpp
   registration/pipeline_test.cpp
   registration/topology_test.cpp
   registration/openmp_single_thread_test.cpp)

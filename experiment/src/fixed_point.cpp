@@ -21,7 +21,7 @@ void run_fixed_point(ExperimentOutcome& out, const core::ProgressFn& progress) {
         T_base_target_init * row.T_target_source_gt * T_base_source_init.inverse();
     FixedPoint fp;
     fp.result = registration::register_pair(reg.method, *pair.source_base, *pair.target_base,
-                                            T_target_base_source_base_gt, settings);
+                                            T_target_base_source_base_gt, settings, pair.native_models.get());
     const Eigen::Isometry3d T_target_source =
         T_base_target_init.inverse() * fp.result.T_target_source * T_base_source_init;
     fp.drift = metrics::pose_error(row.T_target_source_gt, T_target_source);

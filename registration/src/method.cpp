@@ -157,7 +157,8 @@ void RegistrationSettings::validate() const {
 }
 
 RegistrationResult register_pair(Method method, const Cloud& source, const Cloud& target,
-                                 const Eigen::Isometry3d& T_target_source_init, const RegistrationSettings& settings) {
+                                 const Eigen::Isometry3d& T_target_source_init, const RegistrationSettings& settings,
+                                 NativeModelCache* native_models) {
   settings.validate();
   RegistrationResult result;
   result.T_target_source = T_target_source_init;
@@ -176,8 +177,10 @@ RegistrationResult register_pair(Method method, const Cloud& source, const Cloud
     if (is_native(method)) {
       const NativeObjective objective =
           method == Method::kGicpNative ? NativeObjective::kGicp : NativeObjective::kPointToPlane;
-      const NativeOutput run =
-          align_native(objective, to_points(source), to_points(target), T_target_source_init, settings);
+      const std::shared_ptr<const NativeModel> model =
+          native_models ? native_models->model(objective, source, target, settings)
+                        : std::make_shared<const NativeModel>(objective, to_points(source), to_points(target), settings);
+      const NativeOutput run = align_native(*model, T_target_source_init, settings);
       T = run.T_target_source;
       result.iterations = run.iterations;
       result.hessian = run.hessian;

@@ -25,37 +25,25 @@ struct Correspondence {
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();  // M of the cost r^T M r
 };
 
+// One registration's use of a model: the settings, the stage's kernel and each source point's
+// last match.
 struct Problem {
-  Problem(NativeObjective objective_, const Points& source_, const Points& target_, const RegistrationSettings& s)
-      : objective(objective_),
-        source(source_),
-        target(target_),
+  Problem(const NativeModel& model_, const RegistrationSettings& s)
+      : model(model_),
+        objective(model_.objective),
+        source(model_.source),
+        target(model_.target),
         settings(s),
-        target_tree(target_),
-        target_nearest(target_, target_tree),
-        hints(source_.size(), NearestByHint::kNoHint) {
-    const int gicp_k = s.native.covariance_k > 0 ? s.native.covariance_k : s.gicp_covariance_k;
-    const int k = objective == NativeObjective::kGicp ? gicp_k : s.normal_k;
-    target_surfaces = estimate_surfaces(target, target_tree, k, s.native);
-    // As PCL's: point-to-plane ICP checks reciprocity by reciprocal_correspondences, GICP by native.reciprocal.
-    reciprocal = objective == NativeObjective::kPointToPlane ? s.reciprocal_correspondences : s.native.reciprocal;
-    if (objective == NativeObjective::kGicp || reciprocal) source_tree = std::make_unique<KdTree>(source);
-    if (objective == NativeObjective::kGicp) source_surfaces = estimate_surfaces(source, *source_tree, k, s.native);
-  }
+        hints(model_.source.size(), NearestByHint::kNoHint) {}
+  const NativeModel& model;
   NativeObjective objective;
   const Points& source;
   const Points& target;
   const RegistrationSettings& settings;
-  bool reciprocal = false;
   RobustKernel kernel = RobustKernel::kNone;  // the stage's: none first, then the settings' (align_native)
-  KdTree target_tree;
-  NearestByHint target_nearest;
   // Each source point's last nearest target point, where its next search starts: written by
   // the point's own correspondence only, so the same whatever the thread count.
   mutable std::vector<std::size_t> hints;
-  std::unique_ptr<KdTree> source_tree;
-  SurfaceModel source_surfaces;
-  SurfaceModel target_surfaces;
 };
 
 struct Linear {
@@ -102,17 +90,18 @@ Correspondence correspondence_of(const Problem& pb, const Eigen::Isometry3d& T, 
   std::size_t j = 0;
   double sq_m2 = 0.0;
   const double max_m = pb.settings.max_correspondence_distance_m;
-  if (!pb.target_nearest.nearest(T * pb.source[i], pb.hints[i], j, sq_m2)) return c;
+  if (!pb.model.target_nearest.nearest(T * pb.source[i], pb.hints[i], j, sq_m2)) return c;
   pb.hints[i] = j;
   if (sq_m2 > max_m * max_m) return c;
-  if (pb.reciprocal) {
+  if (pb.model.reciprocal) {
     std::size_t back = 0;
-    if (!pb.source_tree->nearest(T.inverse() * pb.target[j], back, sq_m2) || back != i) return c;
+    if (!pb.model.source_tree->nearest(T.inverse() * pb.target[j], back, sq_m2) || back != i) return c;
   }
   if (pb.objective == NativeObjective::kGicp) {
-    c.information = gicp_information(T.linear(), pb.source_surfaces.covariances[i], pb.target_surfaces.covariances[j]);
+    c.information = gicp_information(T.linear(), pb.model.source_surfaces.covariances[i],
+                                     pb.model.target_surfaces.covariances[j]);
   } else {
-    const Eigen::Vector3d& n = pb.target_surfaces.normals[j];
+    const Eigen::Vector3d& n = pb.model.target_surfaces.normals[j];
     if (n.isZero()) return c;
     c.information = n * n.transpose();
   }
@@ -244,7 +233,13 @@ Stage minimise(const Problem& pb, const RegistrationSettings& settings, int max_
 
 NativeOutput align_native(NativeObjective objective, const Points& source, const Points& target,
                           const Eigen::Isometry3d& T_target_source_init, const RegistrationSettings& settings) {
-  Problem pb(objective, source, target, settings);
+  const NativeModel model(objective, source, target, settings);
+  return align_native(model, T_target_source_init, settings);
+}
+
+NativeOutput align_native(const NativeModel& model, const Eigen::Isometry3d& T_target_source_init,
+                          const RegistrationSettings& settings) {
+  Problem pb(model, settings);
   NativeOutput out;
   Eigen::Isometry3d T = T_target_source_init;
   // A kernel narrows the basin: far from the solution it discounts the very correspondences

@@ -184,7 +184,7 @@ StarResult register_star(const std::vector<SensorCloud>& sensors, const Pipeline
   tbb::parallel_for(std::size_t{0}, results.size(), [&](std::size_t k) {
     const PreparedPair& pair = star.pairs[k / methods];
     results[k] = register_pair(settings.methods[k % methods], *pair.source_base, *pair.target_base,
-                               Eigen::Isometry3d::Identity(), settings.registration);
+                               Eigen::Isometry3d::Identity(), settings.registration, pair.native_models.get());
     judge_result(pair, sensor_named(sensors, pair.source), sensor_named(sensors, pair.target),
                  settings.registration.convergence, results[k]);
     registered.tick();

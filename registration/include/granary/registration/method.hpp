@@ -65,9 +65,14 @@ struct RegistrationResult {
   std::optional<ConvergenceEvidence> evidence;
 };
 
+class NativeModelCache;
+
 // Registers source onto target starting from T_target_source_init. Never throws for numerical
-// trouble: a failed registration is a result with converged = false.
+// trouble: a failed registration is a result with converged = false. The native methods take
+// their clouds' trees and surfaces from NATIVE_MODELS when given (the same pair's registrations
+// from other poses build them once; native_model.hpp).
 RegistrationResult register_pair(Method method, const Cloud& source, const Cloud& target,
-                                 const Eigen::Isometry3d& T_target_source_init, const RegistrationSettings& settings);
+                                 const Eigen::Isometry3d& T_target_source_init, const RegistrationSettings& settings,
+                                 NativeModelCache* native_models = nullptr);
 
 }  // namespace granary::registration

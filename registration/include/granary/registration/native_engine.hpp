@@ -7,11 +7,10 @@
 
 #include "granary/registration/kdtree.hpp"
 #include "granary/registration/method.hpp"
+#include "granary/registration/native_model.hpp"
 #include "granary/registration/se3.hpp"
 
 namespace granary::registration {
-
-enum class NativeObjective { kGicp, kPointToPlane };
 
 struct NativeOutput {
   Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();
@@ -26,7 +25,11 @@ struct NativeOutput {
 
 Points to_points(const Cloud& cloud);
 
-// Throws std::runtime_error when fewer than 6 correspondences remain: the pose is then unobservable.
+// Throws std::runtime_error when fewer than 6 correspondences remain: the pose is then
+// unobservable. MODEL must have been built for SETTINGS (NativeModel::built_for).
+NativeOutput align_native(const NativeModel& model, const Eigen::Isometry3d& T_target_source_init,
+                          const RegistrationSettings& settings);
+// The same with a model of its own.
 NativeOutput align_native(NativeObjective objective, const Points& source, const Points& target,
                           const Eigen::Isometry3d& T_target_source_init, const RegistrationSettings& settings);
 

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "granary/core/progress.hpp"
 #include "granary/registration/cloud.hpp"
 #include "granary/registration/method.hpp"
+#include "granary/registration/native_model.hpp"
 #include "granary/registration/overlap.hpp"
 #include "granary/registration/preprocess.hpp"
 #include "granary/registration/topology.hpp"
@@ -69,6 +71,9 @@ struct PreparedPair {
   // so that the evaluation scores the region that was registered.
   std::vector<int> source_kept;
   std::vector<int> target_kept;
+  // The native methods' trees and surfaces of source_base and target_base, shared by the
+  // registrations of this pair (a run's and its fixed-point run's). Copies of the pair share it.
+  std::shared_ptr<NativeModelCache> native_models = std::make_shared<NativeModelCache>();
 };
 
 struct PairRegistration {
