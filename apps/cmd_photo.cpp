@@ -9,6 +9,7 @@
 
 #include "command.hpp"
 #include "granary/core/atomic_file.hpp"
+#include "granary/experiment/experiment.hpp"
 #include "granary/photo/network_image.hpp"
 #include "granary/photo/photo_report.hpp"
 #include "granary/photo/photo_yaml.hpp"
@@ -27,7 +28,8 @@ struct PhotoOptions {
 
 int photo_run(const PhotoOptions& options) {
   photo::PhotoExperiment e = options.experiment.empty() ? photo::photo_experiment(photo::NetworkPreset::kCloseRange)
-                                                        : photo::load_photo_experiment(options.experiment);
+                                                        : photo::load_photo_experiment(options.experiment,
+                                                                                       experiment::rig_of_experiment_file);
   if (options.seed) {
     const photo::CoarseSettings coarse = e.coarse;
     e.network.seed = *options.seed;

@@ -212,4 +212,6 @@ ExperimentConfig load_experiment(const std::string& path) {
   return parse_experiment(core::read_text_file(path, "experiment file"), path);
 }
 
+sim::Rig rig_of_experiment_file(const std::string& path) { return load_experiment(path).rig; }
+
 }  // namespace granary::experiment

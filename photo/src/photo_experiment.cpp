@@ -55,7 +55,10 @@ PhotoOutcome run_photo(const PhotoExperiment& e, const scenes::Scene& scene) {
                                                                 : simulate_reference_scan(e.scan, caster));
   out.cloud_points = cloud.size();
   out.reference = to_string(e.reference);
-  if (e.reference == ReferenceSource::kRig) out.reference_extrinsics = e.rig_reference.extrinsics_source;
+  if (e.reference == ReferenceSource::kRig) {
+    out.reference_extrinsics = e.rig_reference.extrinsics_source;
+    out.reference_rig = e.rig_reference.rig_source;
+  }
   out.coarse = coarse_start(out.network, e.coarse);
   out.fine = fine_registration(out.network, cloud, out.coarse, e.fine);
   out.camera_covariance = camera_covariance(out.network, out.fine, e.fine);

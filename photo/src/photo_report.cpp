@@ -112,6 +112,7 @@ PhotoReport make_report(const PhotoOutcome& o) {
   r.cloud_points = o.cloud_points;
   r.reference = o.reference;
   r.reference_extrinsics = o.reference_extrinsics;
+  r.reference_rig = o.reference_rig;
   r.gsd_m = net.gsd_m;
   check_errors(net, o.coarse.cameras, CameraCovariance{}, &r.coarse_total_px, &r.coarse_range_px);
   const CheckSums fine =
@@ -152,6 +153,7 @@ std::string report_json(const PhotoReport& r) {
                   {"cloud_points", r.cloud_points},
                   {"gsd_m", r.gsd_m}};
   j["reference"] = {{"source", r.reference}, {"extrinsics", r.reference_extrinsics}};
+  if (r.reference == "rig") j["reference"]["rig"] = r.reference_rig;
   j["coarse"] = {{"total_xyz_px", stats_json(r.coarse_total_px)},
                  {"range_z_px", stats_json(r.coarse_range_px)},
                  {"eop_error", pose_json(r.coarse_eop)}};
@@ -197,7 +199,9 @@ std::string report_markdown(const PhotoReport& r) {
   out << "# Imagery network fine registration: " << r.preset << "\n\n"
       << r.images << " images, " << r.tie_points << " tie points, " << r.check_points << " check points, "
       << r.cloud_points << " reference cloud points ("
-      << (r.reference == "rig" ? "the LiDAR rig's merged scans at " + r.reference_extrinsics : std::string("a survey scan"))
+      << (r.reference == "rig" ? "the LiDAR rig's merged scans at " + r.reference_extrinsics +
+                                     (r.reference_rig == "default" ? "" : ", the rig of " + r.reference_rig)
+                               : std::string("a survey scan"))
       << "), GSD " << r.gsd_m * 1000.0 << " mm.\n\n"
       << "Check-point errors in pixels (ground samples), granary beside the paper:\n\n"
       << "| Error type | max | average | RMSE | paper max | paper average | paper RMSE |\n"

@@ -78,7 +78,8 @@ std::vector<Eigen::Isometry3d> read_stations(core::MapReader& r) {
   return stations;
 }
 
-void read_reference(core::MapReader& top, const std::string& base_dir, PhotoExperiment* e) {
+void read_reference(core::MapReader& top, const std::string& base_dir, const RigLoader& load_rig,
+                    PhotoExperiment* e) {
   core::MapReader r = core::child_map(top, "reference");
   const std::string kind = r.text("source", to_string(e->reference));
   if (kind != "scanner" && kind != "rig") r.fail("source", "expected scanner or rig, got '" + kind + "'");
@@ -88,6 +89,14 @@ void read_reference(core::MapReader& top, const std::string& base_dir, PhotoExpe
   if (rig && r.has("range_noise_m")) r.fail("range_noise_m", "is the scanner's: the rig's sensors carry their own noise");
   if (!rig && r.has("extrinsics")) r.fail("extrinsics", "is the rig's: set source: rig");
   if (!rig && r.has("stations")) r.fail("stations", "is the rig's: set source: rig");
+  if (!rig && r.has("rig")) r.fail("rig", "is the rig's: set source: rig");
+  if (r.has("rig")) {
+    // Read before the extrinsics, which must name every sensor of this rig.
+    const std::string path = (std::filesystem::path(base_dir) / r.text("rig", "")).string();
+    if (!load_rig) r.fail("rig", "expected no rig file here: this reader takes the default rig only");
+    e->rig_reference.rig = load_rig(path);
+    e->rig_reference.rig_source = path;
+  }
   e->scan.range_noise_m = r.non_negative("range_noise_m", e->scan.range_noise_m);
   if (r.has("stations")) e->rig_reference.T_world_base = read_stations(r);
   const std::string extrinsics = r.text("extrinsics", "truth");
@@ -112,12 +121,13 @@ std::string scene_argument(const std::string& value, const std::string& base_dir
 
 }  // namespace
 
-PhotoExperiment photo_experiment_from_yaml(const std::string& yaml_text, const std::string& source) {
-  return photo_experiment_from_yaml(yaml_text, source, std::filesystem::path(source).parent_path().string());
+PhotoExperiment photo_experiment_from_yaml(const std::string& yaml_text, const std::string& source,
+                                           const RigLoader& load_rig) {
+  return photo_experiment_from_yaml(yaml_text, source, std::filesystem::path(source).parent_path().string(), load_rig);
 }
 
 PhotoExperiment photo_experiment_from_yaml(const std::string& yaml_text, const std::string& source,
-                                           const std::string& base_dir) {
+                                           const std::string& base_dir, const RigLoader& load_rig) {
   const YAML::Node root = core::parse_yaml(yaml_text, source);
   core::MapReader top(source, root, "");
   const std::string preset = top.text("preset", "close-range");
@@ -128,7 +138,7 @@ PhotoExperiment photo_experiment_from_yaml(const std::string& yaml_text, const s
   if (top.has("scene")) e.scene = scene_argument(top.text("scene", e.scene), base_dir);
   read_network(top, &e.network);
   read_tie_points(top, &e.network);
-  read_reference(top, base_dir, &e);
+  read_reference(top, base_dir, load_rig, &e);
   derive_settings(&e);  // the coarse and fine settings follow the network's; the file's own go on top
   read_coarse(top, &e.coarse);
   read_fine(top, &e.fine);
@@ -136,8 +146,8 @@ PhotoExperiment photo_experiment_from_yaml(const std::string& yaml_text, const s
   return e;
 }
 
-PhotoExperiment load_photo_experiment(const std::string& path) {
-  return photo_experiment_from_yaml(core::read_text_file(path, "photo experiment"), path);
+PhotoExperiment load_photo_experiment(const std::string& path, const RigLoader& load_rig) {
+  return photo_experiment_from_yaml(core::read_text_file(path, "photo experiment"), path, load_rig);
 }
 
 }  // namespace granary::photo

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "granary/core/config_error.hpp"
+#include "granary/experiment/experiment.hpp"
 #include "granary/photo/photo_yaml.hpp"
 
 namespace granary::studies {
@@ -27,7 +28,7 @@ photo::PhotoExperiment photo_trial(YAML::Node doc, std::uint64_t seed, const std
   YAML::Emitter e;
   e << doc;
   try {
-    return photo::photo_experiment_from_yaml(e.c_str(), cell_source, photo_base_dir);
+    return photo::photo_experiment_from_yaml(e.c_str(), cell_source, photo_base_dir, experiment::rig_of_experiment_file);
   } catch (const core::ConfigError& error) {
     throw core::ConfigError(error.file, 0, error.field, error.message);
   }

@@ -36,13 +36,38 @@ TEST_F(CliTest, PhotoTakesTheRigsScansAtTheExtrinsicsOfAFile) {
   ASSERT_EQ(init.exit_code, 0) << init.err;
   const nlohmann::json t = nlohmann::json::parse(slurp(dir / "truth" / "report.json"));
   const nlohmann::json i = nlohmann::json::parse(slurp(dir / "init" / "report.json"));
-  EXPECT_EQ(t["reference"], nlohmann::json({{"source", "rig"}, {"extrinsics", "truth"}}));
+  EXPECT_EQ(t["reference"], nlohmann::json({{"source", "rig"}, {"extrinsics", "truth"}, {"rig", "default"}}));
   EXPECT_EQ(i["reference"]["extrinsics"], path("sim/extrinsics_init.yaml"));
   EXPECT_NE(slurp(dir / "init" / "report.md").find("the LiDAR rig's merged scans at " + path("sim/extrinsics_init.yaml")),
             std::string::npos);
   // The calibration error shows in the imagery's cameras, scored against truth.
   EXPECT_GT(i["fine"]["eop_error"]["position_rmse_m"].get<double>(),
             2.0 * t["fine"]["eop_error"]["position_rmse_m"].get<double>());
+}
+
+// The rig of another experiment file (four LiDARs): its sensors are simulated and merged, and an
+// extrinsics file must name all four; one of the default rig's three is refused.
+TEST_F(CliTest, PhotoTakesTheRigOfAnExperimentFile) {
+  const std::string rig = std::string(GRANARY_SOURCE_DIR) + "/experiments/four_lidar.yaml";
+  ASSERT_EQ(granary("simulate " + rig + " --out " + path("four")).exit_code, 0);
+  ASSERT_EQ(granary("simulate " + std::string(GRANARY_SOURCE_DIR) + "/experiments/default.yaml --out " + path("three"))
+                .exit_code,
+            0);
+  const std::string common = "preset: close-range\nseed: 45\ntie_points: {count: 60, check_points: 20}\n";
+  write("four.yaml", common + "reference: {source: rig, rig: " + rig + ", extrinsics: four/extrinsics_init.yaml}\n");
+  write("three.yaml", common + "reference: {source: rig, rig: " + rig + ", extrinsics: three/extrinsics_init.yaml}\n");
+  const Outcome four = granary("photo " + path("four.yaml") + " --out " + path("four_out"));
+  ASSERT_EQ(four.exit_code, 0) << four.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "four_out" / "report.json"));
+  EXPECT_EQ(j["reference"]["rig"], rig);
+  EXPECT_EQ(j["reference"]["extrinsics"], path("four/extrinsics_init.yaml"));
+  EXPECT_GT(j["network"]["cloud_points"].get<double>(), 1000.0);
+  EXPECT_NE(slurp(dir / "four_out" / "report.md").find(", the rig of " + rig), std::string::npos);
+  const Outcome three = granary("photo " + path("three.yaml") + " --out " + path("three_out"));
+  EXPECT_EQ(three.exit_code, 2);
+  EXPECT_NE(three.err.find("sensors.side: expected an extrinsic for every sensor of the rig (top, front, side, rear)"),
+            std::string::npos)
+      << three.err;
 }
 
 TEST_F(CliTest, APhotoStudySweepsSummarizesAndIsGated) {

@@ -77,6 +77,31 @@ TEST(PhotoYaml, TheRigReferenceIsReadWithItsStationsAndExtrinsics) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(PhotoYaml, TheRigOfAnExperimentFileReplacesTheDefaultOne) {
+  sim::Rig two;
+  two.sensors = {sim::default_rig().sensors[0], sim::default_rig().sensors[2]};  // two 16-beam LiDARs
+  two.sensors[0].name = "a";
+  two.sensors[1].name = "b";
+  std::string asked;
+  const RigLoader load = [&](const std::string& path) {
+    asked = path;
+    return two;
+  };
+  const PhotoExperiment e = photo_experiment_from_yaml("reference: {source: rig, rig: lidar.yaml}\n", "/d/p.yaml", load);
+  EXPECT_EQ(asked, "/d/lidar.yaml");  // beside the photo file
+  EXPECT_EQ(e.rig_reference.rig_source, "/d/lidar.yaml");
+  ASSERT_EQ(e.rig_reference.rig.sensors.size(), 2u);
+  EXPECT_EQ(e.rig_reference.rig.sensors[1].name, "b");
+  // The plane fits follow this rig's noise, not the default rig's Livox.
+  EXPECT_DOUBLE_EQ(e.fine.plane_fit.max_rms_m, 2.0 * rig_range_sigma_m(two, e.network.distance_max_m) + 2e-4);
+  EXPECT_NE(e.fine.plane_fit.max_rms_m, photo_experiment_from_yaml("reference: {source: rig}\n", "p.yaml").fine.plane_fit.max_rms_m);
+
+  // Without a reader of experiment files, or for the scanner, a rig file is refused.
+  EXPECT_EQ(error_of("reference: {source: rig, rig: lidar.yaml}\n"),
+            "p.yaml:1: reference.rig: expected no rig file here: this reader takes the default rig only");
+  EXPECT_EQ(error_of("reference: {rig: lidar.yaml}\n"), "p.yaml:1: reference.rig: is the rig's: set source: rig");
+}
+
 TEST(PhotoYaml, AReferenceFieldOfTheOtherSourceIsRefused) {
   EXPECT_EQ(error_of("reference: {source: lidar}\n"),
             "p.yaml:1: reference.source: expected scanner or rig, got 'lidar'");

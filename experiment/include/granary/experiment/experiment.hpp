@@ -51,5 +51,8 @@ const char* default_experiment_yaml();
 ExperimentConfig parse_experiment(const std::string& yaml_text, const std::string& source_name);
 ExperimentConfig load_experiment(const std::string& path);
 ExperimentConfig default_experiment();
+// The rig of an experiment file, its sensors on their true mounts: what a photo experiment's
+// reference.rig names (photo::RigLoader).
+sim::Rig rig_of_experiment_file(const std::string& path);
 
 }  // namespace granary::experiment

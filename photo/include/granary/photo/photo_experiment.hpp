@@ -44,6 +44,7 @@ struct PhotoOutcome {
   std::size_t cloud_points = 0;
   std::string reference = "scanner";       // to_string(ReferenceSource)
   std::string reference_extrinsics = "truth";  // the rig's merge: "truth" or the extrinsics file
+  std::string reference_rig = "default";       // the rig's: "default" or the experiment file it came from
 };
 
 PhotoOutcome run_photo(const PhotoExperiment& experiment, const scenes::Scene& scene);

@@ -22,7 +22,7 @@ struct PhotoReport {
   std::string preset;
   int images = 0, tie_points = 0, check_points = 0;
   std::size_t cloud_points = 0;
-  std::string reference = "scanner", reference_extrinsics = "truth";  // PhotoOutcome's
+  std::string reference = "scanner", reference_extrinsics = "truth", reference_rig = "default";  // PhotoOutcome's
   double gsd_m = 0.0;
   // Check points triangulated through the network, error to truth in ground samples ("pixels",
   // each point's own, at its mean distance from its images): total is the 3D error, range its

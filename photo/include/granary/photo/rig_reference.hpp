@@ -20,6 +20,7 @@ namespace granary::photo {
 
 struct RigReferenceSettings {
   sim::Rig rig = sim::default_rig();               // the truth of every mount
+  std::string rig_source = "default";              // the experiment file the rig came from, for the report
   std::vector<Eigen::Isometry3d> T_world_base;     // one frame of every sensor at each station
   core::Extrinsics merged_with;                    // no sensors: merged at the truth
   std::string extrinsics_source = "truth";         // what merged_with was read from, for the report
