@@ -81,6 +81,23 @@ std::int64_t NeighbourGrid::key_of(const Eigen::Vector3d& p) const {
   return key;
 }
 
+void NeighbourGrid::gather_block(std::int64_t cx, std::int64_t cy, std::int64_t cz,
+                                 std::vector<std::uint32_t>* block) const {
+  for (std::int64_t kz = cz - 1; kz <= cz + 1; ++kz) {
+    for (std::int64_t ky = cy - 1; ky <= cy + 1; ++ky) {
+      for (std::int64_t kx = cx - 1; kx <= cx + 1; ++kx) {
+        if (kx < 0 || ky < 0 || kz < 0) continue;
+        const std::int64_t key = (kz << (2 * kKeyBits)) | (ky << kKeyBits) | kx;
+        const auto it = std::lower_bound(cells_.begin(), cells_.end(), key,
+                                         [](const Cell& a, std::int64_t b) { return a.key < b; });
+        if (it != cells_.end() && it->key == key) {
+          block->insert(block->end(), order_.begin() + it->begin, order_.begin() + it->end);
+        }
+      }
+    }
+  }
+}
+
 void NeighbourGrid::for_each_point(const std::function<void(std::size_t, const Nearest&)>& visit) const {
   const std::int64_t mask = (std::int64_t{1} << kKeyBits) - 1;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells_.size(), 4), [&](const auto& range) {
@@ -107,17 +124,7 @@ void NeighbourGrid::for_each_point(const std::function<void(std::size_t, const N
         continue;
       }
       const std::int64_t cx = cell.key & mask, cy = (cell.key >> kKeyBits) & mask, cz = cell.key >> (2 * kKeyBits);
-      for (std::int64_t kz = cz - 1; kz <= cz + 1; ++kz) {
-        for (std::int64_t ky = cy - 1; ky <= cy + 1; ++ky) {
-          for (std::int64_t kx = cx - 1; kx <= cx + 1; ++kx) {
-            if (kx < 0 || ky < 0 || kz < 0) continue;
-            const std::int64_t key = (kz << (2 * kKeyBits)) | (ky << kKeyBits) | kx;
-            const auto it = std::lower_bound(cells_.begin(), cells_.end(), key,
-                                             [](const Cell& a, std::int64_t b) { return a.key < b; });
-            if (it != cells_.end() && it->key == key) block.insert(block.end(), order_.begin() + it->begin, order_.begin() + it->end);
-          }
-        }
-      }
+      gather_block(cx, cy, cz, &block);
       // The block's coordinates side by side, so that the distances below vectorise.
       const std::size_t n = block.size();
       x.resize(n);

@@ -67,6 +67,8 @@ class NeighbourGrid {
     std::uint32_t begin, end;  // into order_
   };
   std::int64_t key_of(const Eigen::Vector3d& p) const;
+  // The points of the 27 cells around cell (cx, cy, cz), appended to BLOCK cell by cell.
+  void gather_block(std::int64_t cx, std::int64_t cy, std::int64_t cz, std::vector<std::uint32_t>* block) const;
 
   const Points& points_;
   const KdTree& tree_;
