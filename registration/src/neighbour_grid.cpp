@@ -15,10 +15,10 @@ constexpr int kKeyBits = 21;  // per axis: cells are numbered 0 .. 2^21 - 1 from
 constexpr std::int64_t kKeyLimit = (std::int64_t{1} << kKeyBits) - 2;
 constexpr std::int64_t kOutside = -1;  // a non-finite point: answered by the tree
 constexpr std::size_t kSample = 128;   // points whose k-th distance sizes the cells
-// Cell width over the typical k-th neighbour distance. Any width gives the same answers; this
-// one was the fastest on registration_bench's clouds (BM_AllNearest): at 1.0 a third of the
-// points have k nearest reaching past their block and go to the tree, at 1.5 a tenth to a fifth,
-// and wider blocks cost more distances per point than the tree saves.
+// Cell width over the typical k-th neighbour distance. Any width gives the same answers, only
+// the time differs: narrow cells send more points, whose k nearest reach past their block, to
+// the tree; wide ones cost more distances a point. On registration_bench's clouds
+// (BM_AllNearest) 1.3 and 1.6 were about equally fast and 1.0 slower; this lies between.
 constexpr double kCellPerKth = 1.5;
 
 bool finite(const Eigen::Vector3d& p) { return p.allFinite(); }
