@@ -8,15 +8,10 @@
 namespace granary::registration {
 namespace {
 
-struct Moments {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-};
-
-// One pass over the neighbours, in coordinates relative to the point whose neighbourhood it is
-// (ORIGIN): they are small there, so the sums of squares lose nothing to the cloud's offset from
-// the world's origin, as they would in world coordinates.
-Moments moments_of(const Points& points, const std::vector<std::size_t>& near, const Eigen::Vector3d& origin) {
+// The scatter (n times the covariance) of the neighbours, in one pass in coordinates relative
+// to the point whose neighbourhood it is (ORIGIN): they are small there, so the sums of squares
+// lose nothing to the cloud's offset from the world's origin, as they would in world coordinates.
+Eigen::Matrix3d scatter_of(const Points& points, const std::vector<std::size_t>& near, const Eigen::Vector3d& origin) {
   double sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
   for (std::size_t j : near) {
     const double x = points[j].x() - origin.x(), y = points[j].y() - origin.y(), z = points[j].z() - origin.z();
@@ -32,11 +27,10 @@ Moments moments_of(const Points& points, const std::vector<std::size_t>& near, c
   }
   const double n = static_cast<double>(near.size());
   const Eigen::Vector3d mean(sx / n, sy / n, sz / n);
-  Moments m;
-  m.mean = origin + mean;
-  m.covariance << xx, xy, xz, xy, yy, yz, xz, yz, zz;
-  m.covariance -= n * mean * mean.transpose();
-  return m;  // the scatter: n times the covariance
+  Eigen::Matrix3d scatter;
+  scatter << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  scatter -= n * mean * mean.transpose();
+  return scatter;
 }
 
 // The neighbourhood's scatter matrix (its scale does not matter: the plane is rebuilt from the
@@ -51,21 +45,21 @@ Eigen::Matrix3d neighbourhood_covariance(const Points& points, const KdTree& tre
   }
   count = near.size();
   if (near.size() < 3) return Eigen::Matrix3d::Identity();
-  Moments m = moments_of(points, near, points[i]);
-  if (settings.neighbourhood != CovarianceNeighbourhood::kSpanning) return m.covariance;
+  Eigen::Matrix3d scatter = scatter_of(points, near, points[i]);
+  if (settings.neighbourhood != CovarianceNeighbourhood::kSpanning) return scatter;
   const double min_span_sq = settings.covariance_min_span_m * settings.covariance_min_span_m;
   for (int grown = 2 * k; grown <= 2 * settings.covariance_max_k; grown *= 2) {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-    eigen.computeDirect(m.covariance, Eigen::EigenvaluesOnly);
+    eigen.computeDirect(scatter, Eigen::EigenvaluesOnly);
     if (eigen.eigenvalues()[1] >= min_span_sq * static_cast<double>(near.size())) break;
     const std::size_t want = static_cast<std::size_t>(std::min(grown, settings.covariance_max_k));
     if (want <= near.size()) break;
     near = nearest(want);
     if (near.size() <= count) break;  // the cloud has no more points
     count = near.size();
-    m = moments_of(points, near, points[i]);
+    scatter = scatter_of(points, near, points[i]);
   }
-  return m.covariance;
+  return scatter;
 }
 
 }  // namespace
